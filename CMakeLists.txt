@@ -1,0 +1,99 @@
+# The C++ ray tracer of the course "Raytracing und Vektorgeometrie".
+#
+#   core/        the engine (vectors, camera, renderer, nearest obstacle, PNG)
+#   reference/   the teacher's objects and shaders
+#   student/     the same functions with the exercises left open
+#   exercises/   the sheets and the scenes (every .cpp in exercises/scenes/)
+#
+# Every program that renders links the core with one of the two
+# implementations: `render` uses STUDENT_DIR, `render-reference` reference/.
+cmake_minimum_required(VERSION 3.25)
+project(raytracer VERSION 1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)  # images render fast by default
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+set(STUDENT_DIR "student" CACHE PATH
+    "Folder with the student's sphere.cpp, plane.cpp, box.cpp, shading.cpp (absolute, or relative to the source folder)")
+option(RT_BUILD_TESTS "Build the test suite" ON)
+
+# ---- compiler settings -------------------------------------------------------
+if(MSVC)
+  add_compile_options(/W4 /permissive- /fp:precise /utf-8)
+else()
+  add_compile_options(
+    -Wall -Wextra        # the usual warnings
+    -ffp-contract=off)   # no fused multiply-add: the same image on x86, ARM, GCC and Clang
+endif()
+
+# ---- dependencies (packages, never copied sources) ----------------------------
+find_package(PNG REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED
+          DOC "Folder holding stb_image_write.h (Debian: libstb-dev)")
+
+# ---- the engine ---------------------------------------------------------------
+add_library(rt_core STATIC
+  core/camera.cpp core/image.cpp core/renderer.cpp core/scene.cpp
+  core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
+target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(rt_core PRIVATE PNG::PNG)
+
+# ---- the two implementations of the exercise contract -------------------------
+# OBJECT libraries: their definitions go straight into each program, so the
+# core's calls to Sphere::intersect & co. always find them.
+set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp)
+
+list(TRANSFORM RT_EXERCISE_FILES PREPEND ${PROJECT_SOURCE_DIR}/reference/ OUTPUT_VARIABLE RT_REFERENCE_SOURCES)
+add_library(rt_reference OBJECT ${RT_REFERENCE_SOURCES})
+target_link_libraries(rt_reference PUBLIC rt_core)
+
+cmake_path(ABSOLUTE_PATH STUDENT_DIR BASE_DIRECTORY ${PROJECT_SOURCE_DIR} NORMALIZE OUTPUT_VARIABLE RT_STUDENT_PATH)
+foreach(file IN LISTS RT_EXERCISE_FILES)
+  if(NOT EXISTS ${RT_STUDENT_PATH}/${file})
+    message(FATAL_ERROR "STUDENT_DIR=${STUDENT_DIR}: ${RT_STUDENT_PATH}/${file} does not exist. "
+                        "The folder must hold ${RT_EXERCISE_FILES}.")
+  endif()
+endforeach()
+list(TRANSFORM RT_EXERCISE_FILES PREPEND ${RT_STUDENT_PATH}/ OUTPUT_VARIABLE RT_STUDENT_SOURCES)
+add_library(rt_student OBJECT ${RT_STUDENT_SOURCES})
+target_link_libraries(rt_student PUBLIC rt_core)
+if(NOT MSVC)
+  # The stubs do not use their arguments yet; that is no mistake of the student.
+  target_compile_options(rt_student PRIVATE -Wno-unused-parameter)
+endif()
+message(STATUS "Student code: ${RT_STUDENT_PATH}")
+
+# ---- the scenes: every .cpp file in exercises/scenes/ -------------------------
+file(GLOB RT_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/exercises/scenes/*.cpp)
+add_library(rt_scenes OBJECT ${RT_SCENE_SOURCES})
+target_link_libraries(rt_scenes PUBLIC rt_core)
+
+# ---- command-line helpers shared by the programs ------------------------------
+add_library(rt_cli STATIC tools/args.cpp tools/terminal.cpp)
+target_link_libraries(rt_cli PUBLIC rt_core)
+
+# ---- programs -----------------------------------------------------------------
+# rt_add_render(NAME IMPLEMENTATION): the render program for one implementation.
+function(rt_add_render name implementation)
+  add_executable(${name} tools/render.cpp)
+  target_link_libraries(${name} PRIVATE rt_${implementation} rt_scenes rt_cli rt_core)
+  target_compile_definitions(${name} PRIVATE RT_IMPLEMENTATION="${implementation}" RT_PROGRAM_NAME="${name}")
+endfunction()
+rt_add_render(render student)
+rt_add_render(render-reference reference)
+
+if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
+  add_subdirectory(grader)
+endif()
+
+# ---- tests --------------------------------------------------------------------
+if(RT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,55 @@
+// One object of a scene: a sphere, a plane or a box.
+//
+// The engine keeps the objects of a scene in one list. Each entry holds one
+// of the three shapes (a std::variant) and passes every question on to it:
+// obj.intersect(v, w) calls Sphere::intersect, Plane::intersect or
+// Box::intersect, whichever obj holds. This is the Python course's "every
+// object has intersect, get_normal and shader", without virtual functions.
+#pragma once
+
+#include <variant>
+
+#include "core/box.h"
+#include "core/plane.h"
+#include "core/sphere.h"
+#include "core/vec3.h"
+
+namespace rt {
+
+struct Scene;
+
+class SceneObject {
+public:
+    using Shape = std::variant<Sphere, Plane, Box>;
+
+    SceneObject(const Sphere& s) : shape_(s) {}
+    SceneObject(const Plane& p) : shape_(p) {}
+    SceneObject(const Box& b) : shape_(b) {}
+
+    // The nearest t > 0 at which the ray v + t*w enters this object, or rt::inf.
+    double intersect(const Vec3& v, const Vec3& w) const {
+        return std::visit([&](const auto& s) { return s.intersect(v, w); }, shape_);
+    }
+
+    // The outward unit normal at the point p on this object.
+    Vec3 get_normal(const Vec3& p) const {
+        return std::visit([&](const auto& s) { return s.get_normal(p); }, shape_);
+    }
+
+    // Colour and weights (color, ambient, diffuse, reflection).
+    const Object& look() const {
+        return std::visit([](const auto& s) -> const Object& { return s; }, shape_);
+    }
+
+    // The colour seen at the point p of this object when looking along -c
+    // (c points back to where the ray came from). depth is how many more
+    // mirror reflections may follow. Defined in shading.cpp.
+    Vec3 shader(const Vec3& p, const Vec3& c, const Scene& scene, int depth) const;
+
+    const Shape& shape() const { return shape_; }
+
+private:
+    Shape shape_;
+};
+
+}  // namespace rt

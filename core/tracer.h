@@ -1,0 +1,28 @@
+// The nearest-obstacle search: which object does a ray meet first?
+#pragma once
+
+#include "core/scene.h"
+#include "core/vec3.h"
+
+namespace rt {
+
+// The answer of the search: the object hit first and the ray parameter t of
+// the hit point v + t*w. When the ray meets nothing: object == nullptr and
+// t == rt::inf.
+struct Obstacle {
+    const SceneObject* object = nullptr;
+    double t = inf;
+
+    explicit operator bool() const { return object != nullptr; }
+};
+
+// Asks every object of the scene for its intersect(v, w) and keeps the
+// smallest t. On a tie the object that comes first in the list wins.
+Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w);
+
+// The shadow test: does the light at `light` reach the point p on the object
+// `self`? It does if the ray from the light towards p meets `self` first and
+// at p (t = 1), not some other object in between.
+bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const SceneObject& self);
+
+}  // namespace rt
