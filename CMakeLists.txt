@@ -33,8 +33,12 @@ endif()
 
 # ---- dependencies (packages, never copied sources) ----------------------------
 find_package(PNG REQUIRED)
-find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb
           DOC "Folder holding stb_image_write.h (Debian: libstb-dev)")
+if(NOT STB_INCLUDE_DIR)
+  message(FATAL_ERROR "stb_image_write.h not found. Install stb: Debian/Ubuntu 'apt-get install libstb-dev', "
+                      "vcpkg 'vcpkg install stb', or pass -DSTB_INCLUDE_DIR=<folder holding stb_image_write.h>.")
+endif()
 
 # ---- the engine ---------------------------------------------------------------
 add_library(rt_core STATIC

@@ -1,4 +1,5 @@
 // Reference solution of exercise 8: the box (its intersect is given).
+#include <algorithm>
 #include <cmath>
 
 #include "core/box.h"
@@ -21,8 +22,8 @@ double Box::intersect(const Vec3& v, const Vec3& w) const {
         }
         const double tp = (lower[i] - v[i]) / w[i];
         const double tq = (upper[i] - v[i]) / w[i];
-        tmin = std::fmax(tmin, std::fmin(tp, tq));
-        tmax = std::fmin(tmax, std::fmax(tp, tq));
+        tmin = std::max(tmin, std::min(tp, tq));
+        tmax = std::min(tmax, std::max(tp, tq));
     }
     if (tmin <= tmax && 0.0 < tmin) return tmin;
     return inf;

@@ -1,5 +1,6 @@
 // Your solution of exercise 8: the box. Its intersect is given: read it.
 // The sheet: exercises/en/06-box.md (German: exercises/de/06-quader.md).
+#include <algorithm>
 #include <cmath>
 
 #include "core/box.h"
@@ -22,8 +23,8 @@ double Box::intersect(const Vec3& v, const Vec3& w) const {
         }
         const double tp = (lower[i] - v[i]) / w[i];
         const double tq = (upper[i] - v[i]) / w[i];
-        tmin = std::fmax(tmin, std::fmin(tp, tq));
-        tmax = std::fmin(tmax, std::fmax(tp, tq));
+        tmin = std::max(tmin, std::min(tp, tq));
+        tmax = std::min(tmax, std::max(tp, tq));
     }
     if (tmin <= tmax && 0.0 < tmin) return tmin;
     return inf;

@@ -1,0 +1,57 @@
+#!/bin/sh
+# First command of the quick start: installs what is missing, configures and
+# builds the project in build/, and renders the main scene to build/main.png.
+#
+#   tools/setup.sh               (from the project folder)
+#
+# Needs a C++20 compiler and CMake >= 3.25. The three libraries come from the
+# system's packages: doctest, stb (stb_image_write.h) and libpng.
+set -eu
+cd "$(dirname "$0")/.."
+
+say() { printf '%s\n' "$*"; }
+fail() { printf 'setup: %s\n' "$*" >&2; exit 1; }
+
+command -v cmake >/dev/null 2>&1 || fail "cmake is missing. Install CMake 3.25 or newer (Debian/Ubuntu: apt-get install cmake; macOS: brew install cmake)."
+command -v c++ >/dev/null 2>&1 || command -v g++ >/dev/null 2>&1 || command -v clang++ >/dev/null 2>&1 ||
+    fail "no C++ compiler found. Install g++ (Debian/Ubuntu: apt-get install g++) or Xcode's command line tools (macOS: xcode-select --install)."
+
+# ---- libraries ----------------------------------------------------------------
+if command -v dpkg-query >/dev/null 2>&1; then
+    missing=""
+    for package in doctest-dev libstb-dev libpng-dev; do
+        dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing="$missing $package"
+    done
+    if [ -n "$missing" ]; then
+        if [ "$(id -u)" = 0 ]; then as_root=""
+        elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then as_root="sudo"
+        else fail "these packages are missing:$missing
+Install them with:   sudo apt-get install$missing
+and run tools/setup.sh again."
+        fi
+        say "setup: installing$missing"
+        $as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+        # shellcheck disable=SC2086  # $missing is a list of names
+        $as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $missing
+    fi
+elif command -v brew >/dev/null 2>&1; then
+    # stb is header-only; where Homebrew has no package for it, vcpkg does (see README.md).
+    for package in doctest libpng; do
+        brew list --versions "$package" >/dev/null 2>&1 || { say "setup: brew install $package"; brew install "$package"; }
+    done
+else
+    say "setup: cannot tell how to install packages on this system; make sure doctest, stb and libpng are installed"
+    say "       (see README.md, 'Other systems'). Trying to configure anyway."
+fi
+
+# ---- configure, build, render -------------------------------------------------
+generator=""
+if [ ! -f build/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then generator="-G Ninja"; fi
+# shellcheck disable=SC2086  # $generator is empty or two words
+cmake -S . -B build $generator -DCMAKE_BUILD_TYPE=Release
+cmake --build build --parallel
+build/bin/render-reference main -o build/main.png
+say ""
+say "setup: done. build/main.png shows the picture you will be able to render yourself."
+say "       Your own code renders with: build/bin/render main   (black until you solve the exercises)"
+say "       Run the tests with:         cmake --build build && ctest --test-dir build --output-on-failure --parallel 4"
