@@ -1,0 +1,638 @@
+#!/usr/bin/env python3
+"""Draws the figures of the exercise sheets as SVG files in exercises/figures/.
+
+    python3 tools/make_figures.py           write every figure
+    python3 tools/make_figures.py --check   only compare; exit 1 if a file is stale
+
+Standard library only. Every position is computed from the same formulas the
+sheets teach (the two roots of the sphere equation, the slab parameters, the
+mirror formula), so the labels and the drawing cannot disagree. Figures with
+words come in two languages (NAME-en.svg, NAME-de.svg); figures with only
+mathematical labels exist once.
+
+Coordinates: each figure is drawn in a "math" frame with y pointing up and
+converted to SVG pixels (y down) by the Figure class.
+"""
+
+import math
+import sys
+from pathlib import Path
+
+OUT = Path(__file__).resolve().parent.parent / "exercises" / "figures"
+
+# One colour per role, the same in every figure.
+INK = "#222222"        # outlines, axes, text
+RAY = "#d9480f"        # rays v + t w and their directions
+NORMAL = "#1864ab"     # normal vectors
+LIGHT = "#e67700"      # light source and light direction
+MIRROR = "#2b8a3e"     # reflected direction c'
+FILL = "#e7f0fa"       # inside of objects
+FILL_RED = "#f8d7d3"
+SHADE = "#f1f3f5"      # the forbidden half-space
+MUTED = "#868e96"      # helper lines
+
+FONT = "DejaVu Serif, Cambria, 'Times New Roman', serif"
+SANS = "DejaVu Sans, Segoe UI, Helvetica, Arial, sans-serif"
+
+
+def fmt(x):
+    """A coordinate with at most two decimals, so the files are stable and small."""
+    s = f"{x:.2f}".rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s
+
+
+# ---- vectors in the plane --------------------------------------------------------
+def add(a, b):
+    return (a[0] + b[0], a[1] + b[1])
+
+
+def sub(a, b):
+    return (a[0] - b[0], a[1] - b[1])
+
+
+def mul(s, a):
+    return (s * a[0], s * a[1])
+
+
+def dot(a, b):
+    return a[0] * b[0] + a[1] * b[1]
+
+
+def length(a):
+    return math.sqrt(dot(a, a))
+
+
+def unit(a):
+    return mul(1.0 / length(a), a)
+
+
+def perp(a):
+    return (-a[1], a[0])
+
+
+# ---- labels: italic letters, arrows over vectors, subscripts ----------------------
+# A label is a string in a tiny markup:
+#   ^v      the vector v (an arrow is drawn over the letter; ^P' works too)
+#   _x      the next character (or {...}) as a subscript
+#   {...}   a group, for subscripts of several characters: t_{max}
+#   \cos    a word set upright (function names)
+# Latin letters are set in italics (as in formulas), everything else upright.
+WIDTH = {" ": 0.28, "(": 0.38, ")": 0.38, ",": 0.28, ".": 0.28, "′": 0.22, "'": 0.22,
+         "=": 0.72, "+": 0.72, "−": 0.72, "·": 0.32, "<": 0.72, ">": 0.72, "≤": 0.72,
+         "⊘": 0.8, "∞": 0.8, "½": 0.75, "[": 0.38, "]": 0.38, "|": 0.3, "²": 0.4}
+
+
+def char_width(ch):
+    if ch in WIDTH:
+        return WIDTH[ch]
+    if ch.isdigit():
+        return 0.58
+    if ch in "mw":
+        return 0.75
+    if ch in "il":
+        return 0.3
+    if ch in "tfr":
+        return 0.38
+    if ch.isupper():
+        return 0.68
+    return 0.52
+
+
+def parse_label(text):
+    """Splits the markup into runs: (chars, is_vector, is_subscript, is_upright)."""
+    runs, i = [], 0
+    while i < len(text):
+        ch = text[i]
+        if ch == "\\":  # \cos: a word set upright
+            j = i + 1
+            while j < len(text) and (text[j].isalpha() or text[j] == ":"):
+                j += 1
+            runs.append((text[i + 1:j], False, False, True))
+            i = j
+        elif ch == "^":
+            letter = text[i + 1]
+            i += 2
+            while i < len(text) and text[i] in "′'":
+                letter += "′"
+                i += 1
+            runs.append((letter, True, False, False))
+        elif ch == "_":
+            if text[i + 1] == "{":
+                end = text.index("}", i)
+                runs.append((text[i + 2:end], False, True, False))
+                i = end + 1
+            else:
+                runs.append((text[i + 1], False, True, False))
+                i += 2
+        else:
+            runs.append((ch, False, False, False))
+            i += 1
+    return runs
+
+
+def label_width(text, size):
+    return sum(run_width(run, size) for run in parse_label(text))
+
+
+def run_width(run, size):
+    chars, _, is_sub, upright = run
+    factor = 0.7 if is_sub else (1.15 if upright else 1.0)  # upright serif letters are wider
+    return sum(char_width(c) for c in chars) * size * factor
+
+
+class Figure:
+    def __init__(self, width, height, scale, origin, title):
+        self.width, self.height = width, height
+        self.scale, self.origin = scale, origin  # pixels per unit; pixel position of (0, 0)
+        self.title = title
+        self.items = []
+        self.markers = set()
+
+    # math frame -> SVG pixels
+    def px(self, p):
+        return (self.origin[0] + self.scale * p[0], self.origin[1] - self.scale * p[1])
+
+    def pts(self, points):
+        return " ".join(f"{fmt(x)},{fmt(y)}" for x, y in (self.px(p) for p in points))
+
+    def marker(self, colour):
+        self.markers.add(colour)
+        return f"url(#arrow-{colour.lstrip('#')})"
+
+    # ---- shapes ----
+    def line(self, a, b, colour=INK, width=1.5, dash=None, arrow=False):
+        (x1, y1), (x2, y2) = self.px(a), self.px(b)
+        extra = f' stroke-dasharray="{dash}"' if dash else ""
+        if arrow:
+            extra += f' marker-end="{self.marker(colour)}"'
+        self.items.append(f'<line x1="{fmt(x1)}" y1="{fmt(y1)}" x2="{fmt(x2)}" y2="{fmt(y2)}" '
+                          f'stroke="{colour}" stroke-width="{width}"{extra}/>')
+
+    def arrow(self, a, b, colour, width=2.2):
+        self.line(a, b, colour, width, arrow=True)
+
+    def polyline(self, points, colour=INK, width=1.5, fill="none", dash=None, closed=False):
+        tag = "polygon" if closed else "polyline"
+        extra = f' stroke-dasharray="{dash}"' if dash else ""
+        self.items.append(f'<{tag} points="{self.pts(points)}" fill="{fill}" stroke="{colour}" '
+                          f'stroke-width="{width}"{extra}/>')
+
+    def circle(self, c, r, colour=INK, fill="none", width=1.5, dash=None):
+        x, y = self.px(c)
+        extra = f' stroke-dasharray="{dash}"' if dash else ""
+        self.items.append(f'<circle cx="{fmt(x)}" cy="{fmt(y)}" r="{fmt(r * self.scale)}" '
+                          f'fill="{fill}" stroke="{colour}" stroke-width="{width}"{extra}/>')
+
+    def dot(self, c, colour=INK, radius=3.5):
+        x, y = self.px(c)
+        self.items.append(f'<circle cx="{fmt(x)}" cy="{fmt(y)}" r="{radius}" fill="{colour}"/>')
+
+    def rect(self, lower, upper, colour=INK, fill="none", width=1.5, dash=None):
+        a, b = self.px((lower[0], upper[1])), self.px((upper[0], lower[1]))
+        extra = f' stroke-dasharray="{dash}"' if dash else ""
+        self.items.append(f'<rect x="{fmt(a[0])}" y="{fmt(a[1])}" width="{fmt(b[0] - a[0])}" '
+                          f'height="{fmt(b[1] - a[1])}" fill="{fill}" stroke="{colour}" '
+                          f'stroke-width="{width}"{extra}/>')
+
+    def arc(self, centre, radius, angle_from, angle_to, colour=INK, width=1.2):
+        """A circular arc (angles in radians, counter-clockwise in the math frame)."""
+        a = self.px(add(centre, mul(radius, (math.cos(angle_from), math.sin(angle_from)))))
+        b = self.px(add(centre, mul(radius, (math.cos(angle_to), math.sin(angle_to)))))
+        large = 1 if abs(angle_to - angle_from) > math.pi else 0
+        sweep = 0 if angle_to > angle_from else 1  # SVG's y axis points down
+        r = fmt(radius * self.scale)
+        self.items.append(f'<path d="M {fmt(a[0])} {fmt(a[1])} A {r} {r} 0 {large} {sweep} '
+                          f'{fmt(b[0])} {fmt(b[1])}" fill="none" stroke="{colour}" stroke-width="{width}"/>')
+
+    def raw(self, svg):
+        self.items.append(svg)
+
+    # ---- text ----
+    def text(self, p, text, colour=INK, size=18, anchor="start", dx=0.0, dy=0.0, sans=False):
+        """Places a label at the math point p, shifted by (dx, dy) pixels (dy down)."""
+        x, y = self.px(p)
+        x += dx
+        y += dy
+        if sans:  # words: one plain text element
+            a = {"start": "start", "middle": "middle", "end": "end"}[anchor]
+            self.items.append(f'<text x="{fmt(x)}" y="{fmt(y)}" font-family="{SANS}" '
+                              f'font-size="{size}" fill="{colour}" text-anchor="{a}">{escape(text)}</text>')
+            return
+        w = label_width(text, size)
+        if anchor == "middle":
+            x -= w / 2
+        elif anchor == "end":
+            x -= w
+        for run in parse_label(text):
+            chars, is_vector, is_sub, upright = run
+            s = size * 0.7 if is_sub else size
+            yy = y + (0.3 * size if is_sub else 0.0)
+            italic = not upright and any(c.isalpha() and c.isascii() for c in chars)
+            style = ' font-style="italic"' if italic else ""
+            self.items.append(f'<text x="{fmt(x)}" y="{fmt(yy)}" font-family="{FONT}" '
+                              f'font-size="{fmt(s)}"{style} fill="{colour}">{escape(chars)}</text>')
+            cw = run_width(run, size)
+            if is_vector:  # a small arrow over the letter
+                base = chars[0]
+                top = yy - (0.78 if base.isupper() or base in "bdfhklt" else 0.6) * s
+                x1, x2 = x + 0.12 * s, x + cw * 0.95 + 0.1 * s
+                self.items.append(f'<path d="M {fmt(x1)} {fmt(top)} H {fmt(x2)} m -3.5 -2.5 l 3.5 2.5 '
+                                  f'l -3.5 2.5" fill="none" stroke="{colour}" stroke-width="1"/>')
+            x += cw
+
+    def svg(self):
+        defs = "".join(
+            f'<marker id="arrow-{c.lstrip("#")}" viewBox="0 0 10 10" refX="9" refY="5" '
+            f'markerWidth="7" markerHeight="7" orient="auto-start-reverse">'
+            f'<path d="M 0 0 L 10 5 L 0 10 z" fill="{c}"/></marker>'
+            for c in sorted(self.markers))
+        body = "\n".join(self.items)
+        return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{self.width}" height="{self.height}" '
+                f'viewBox="0 0 {self.width} {self.height}" role="img">\n'
+                f'<title>{escape(self.title)}</title>\n'
+                f'<defs>{defs}</defs>\n'
+                f'<rect width="100%" height="100%" fill="#ffffff"/>\n'
+                f'{body}\n</svg>\n')
+
+
+def escape(s):
+    return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
+# ---- the figures --------------------------------------------------------------------
+def raytracing(lang):
+    """The idea: a camera, the image plane in front of it, one ray per pixel."""
+    words = {
+        "en": ("camera", "image plane", "pixel", "object", "ray", "nearest hit"),
+        "de": ("Kamera", "Bildebene", "Pixel", "Objekt", "Strahl", "nächster Treffer"),
+    }[lang]
+    title = {"en": "Ray tracing: a ray from the camera through every pixel of the image plane",
+             "de": "Raytracing: ein Strahl von der Kamera durch jedes Pixel der Bildebene"}[lang]
+    f = Figure(640, 330, 1.0, (0, 330), title)
+    cam = (60, 150)
+    # The image plane as a slanted grid of 6 x 4 pixels (an oblique view):
+    # `across` is one pixel to the right in the image, `up` one pixel up.
+    corner, across, up = (235, 62), (26, 18), (0, 30)
+    cols, rows = 6, 4
+    hit_col, hit_row = 3, 1
+    grid = [add(add(corner, mul(c, across)), mul(r, up)) for c in (0, cols) for r in (0, rows)]
+    for c in range(cols + 1):
+        f.line(add(corner, mul(c, across)), add(add(corner, mul(c, across)), mul(rows, up)), MUTED, 1)
+    for r in range(rows + 1):
+        f.line(add(corner, mul(r, up)), add(add(corner, mul(r, up)), mul(cols, across)), MUTED, 1)
+    f.polyline([grid[0], grid[2], grid[3], grid[1]], INK, 1.5, closed=True)
+    cell = [add(add(corner, mul(hit_col + a, across)), mul(hit_row + b, up))
+            for a, b in ((0, 0), (1, 0), (1, 1), (0, 1))]
+    f.polyline(cell, INK, 1, fill="#e03131", closed=True)
+    # The object: a sphere behind the image plane, on the ray through the red pixel.
+    centre = add(add(corner, mul(hit_col + 0.5, across)), mul(hit_row + 0.5, up))
+    d = unit(sub(centre, cam))
+    ball, radius = add(add(cam, mul(470, d)), mul(25, perp(d))), 58
+    f.circle(ball, radius, INK, fill="#ffc9c9")
+    # Rays: one through the red pixel to the sphere, two that miss.
+    oc = sub(cam, ball)
+    b = dot(d, oc)
+    t_hit = -b - math.sqrt(b * b - (dot(oc, oc) - radius ** 2))
+    hit = add(cam, mul(t_hit, d))
+    f.line(cam, hit, RAY, 2)
+    f.dot(hit, RAY)
+    for c, r in ((0.5, 3.5), (1.5, 0.5)):
+        p = add(add(corner, mul(c, across)), mul(r, up))
+        f.line(cam, add(cam, mul(2.1, sub(p, cam))), RAY, 1.2, dash="5 4")
+    f.dot(cam, INK, 5)
+    f.text(cam, words[0], anchor="middle", dy=28, sans=True, size=16)
+    f.text(grid[3], words[1], anchor="middle", dy=-14, sans=True, size=16)
+    f.text(add(centre, (60, -100)), words[2], anchor="middle", dy=16, sans=True, size=16)
+    f.line(add(centre, (55, -86)), add(centre, (3, -6)), INK, 1)
+    f.text(ball, words[3], anchor="middle", dx=0, dy=radius + 26, sans=True, size=16)
+    f.text(hit, words[5], anchor="middle", dx=-10, dy=30, sans=True, size=15, colour=RAY)
+    word = words[4] + ":"
+    f.text(cam, word, dx=40, dy=-22, sans=True, size=15, colour=RAY)
+    f.text(cam, "^v + t^w", dx=40 + 0.62 * 15 * len(word) + 6, dy=-22, colour=RAY)
+    return f
+
+
+def sphere():
+    """A ray v + t w meets the sphere (m, r) at the two roots t0 < t1; another ray misses."""
+    f = Figure(640, 340, 60.0, (60, 300), "A ray meets a sphere: the two roots t0 and t1")
+    m, r = (6.2, 2.0), 1.5
+    v, w = (0.3, 0.3), (1.5, 0.3)
+    # The quadratic a t^2 + b t + c = 0 of the sheet, solved for the drawing.
+    a = dot(w, w)
+    mv = sub(v, m)
+    b = 2 * dot(w, mv)
+    c = dot(mv, mv) - r * r
+    disc = b * b - 4 * a * c
+    t0 = (-b - math.sqrt(disc)) / (2 * a)
+    t1 = (-b + math.sqrt(disc)) / (2 * a)
+    x0, x1 = add(v, mul(t0, w)), add(v, mul(t1, w))
+    f.circle(m, r, INK, fill=FILL)
+    f.dot(m)
+    f.text(m, "^m", dx=-24, dy=-4)
+    # radius towards the top
+    top = add(m, mul(r, unit((0.45, 1))))
+    f.line(m, top, INK, 1.3, dash="4 3")
+    f.text(add(m, mul(0.5, sub(top, m))), "r", dx=8, dy=0)
+    # the ray: the line through v, solid where t > 0
+    f.line(v, add(v, mul(t1 + 1.2, w)), RAY, 1.8)
+    f.line(add(v, mul(-0.2, w)), v, RAY, 1.2, dash="4 3")
+    f.arrow(v, add(v, w), RAY, 2.6)
+    f.dot(v)
+    f.text(v, "^v", dx=-8, dy=24)
+    f.text(add(v, mul(0.5, w)), "^w", colour=RAY, dx=-6, dy=-12)
+    f.dot(x0, RAY)
+    f.dot(x1, RAY)
+    f.text(x0, "^v + t_0^w", colour=RAY, anchor="end", dx=-4, dy=-12)
+    f.text(x1, "^v + t_1^w", colour=RAY, dx=8, dy=24)
+    # the ray direction at the entry point points inwards, against x0 - m
+    f.arrow(x0, add(x0, mul(0.9, unit(sub(x0, m)))), NORMAL, 1.8)
+    f.text(add(x0, mul(0.9, unit(sub(x0, m)))), "^v + t_0^w − ^m", colour=NORMAL, size=15, anchor="end", dx=-2, dy=18)
+    # a ray that misses: the discriminant is negative
+    v2, w2 = (0.3, 3.75), (1.5, 0.04)
+    f.line(v2, add(v2, mul(5.9, w2)), RAY, 1.2, dash="6 4")
+    f.dot(v2)
+    f.text(v2, "b² − 4ac < 0", colour=RAY, size=15, dx=20, dy=-10)
+    return f
+
+
+def light():
+    """Lambert's law: the normal n and the direction l to the light at a point P."""
+    f = Figure(560, 340, 55.0, (40, 330), "Diffuse light: the normal n and the light direction l at P")
+    m, r = (4.0, 1.8), 1.7
+    L = (7.4, 4.2)
+    f.circle(m, r, INK, fill=FILL)
+    # the dark half (seen from L): the points where n·l < 0, shaded by a half disc
+    to_light = unit(sub(L, m))
+    ang = math.atan2(to_light[1], to_light[0])
+    steps = 40
+    pts = [add(m, mul(r, (math.cos(ang + math.pi / 2 + math.pi * k / steps),
+                          math.sin(ang + math.pi / 2 + math.pi * k / steps)))) for k in range(steps + 1)]
+    f.polyline(pts, "none", 0, fill="#c5ced8", closed=True)
+    f.circle(m, r, INK)
+    f.dot(m, MUTED, 2.5)
+    f.text(m, "^m", colour=MUTED, dx=-18, dy=6, size=16)
+    # the light
+    for k in range(8):
+        a = k * math.pi / 4
+        f.line(add(L, mul(0.18, (math.cos(a), math.sin(a)))), add(L, mul(0.32, (math.cos(a), math.sin(a)))), LIGHT, 2)
+    f.dot(L, LIGHT, 7)
+    f.text(L, "^L", colour=LIGHT, dx=20, dy=-12)
+    # the point P, its normal and the light direction
+    phi = math.radians(78)
+    n = (math.cos(phi), math.sin(phi))
+    P = add(m, mul(r, n))
+    l = unit(sub(L, P))
+    f.line(P, L, LIGHT, 1, dash="5 4")
+    f.arrow(P, add(P, mul(1.3, n)), NORMAL)
+    f.arrow(P, add(P, mul(1.3, l)), LIGHT)
+    f.dot(P)
+    f.text(P, "^P", dx=-26, dy=4)
+    f.text(add(P, mul(1.3, n)), "^n", colour=NORMAL, dx=-8, dy=-10)
+    f.text(add(P, mul(1.3, l)), "^l", colour=LIGHT, dx=4, dy=-8)
+    a_n, a_l = math.atan2(n[1], n[0]), math.atan2(l[1], l[0])
+    f.arc(P, 0.55, a_l, a_n, INK)
+    mid = (a_l + a_n) / 2
+    f.text(add(P, mul(0.75, (math.cos(mid), math.sin(mid)))), "α", dx=-4, dy=8, size=17)
+    # a point on the dark side: n·l < 0
+    psi = math.radians(215)
+    nq = (math.cos(psi), math.sin(psi))
+    Q = add(m, mul(r, nq))
+    lq = unit(sub(L, Q))
+    f.arrow(Q, add(Q, mul(1.1, nq)), NORMAL)
+    f.line(Q, add(Q, mul(0.8, lq)), LIGHT, 1.6, dash="5 4", arrow=True)
+    f.dot(Q)
+    f.text(Q, "^Q", dx=-4, dy=28)
+    f.text(add(Q, mul(1.1, nq)), "^n", colour=NORMAL, dx=-22, dy=6)
+    f.text(add(Q, mul(0.8, lq)), "^l", colour=LIGHT, dx=6, dy=10)
+    f.text(Q, "^n · ^l < 0", anchor="end", dx=-30, dy=-16, size=16)
+    f.text(P, "^n · ^l = \\cos α > 0", anchor="end", dx=-50, dy=-40, size=16)
+    return f
+
+
+def plane(lang):
+    """The plane n·x + d = 0 seen edge-on; a ray from outside hits it at v + s w."""
+    outside, inside = {"en": ("outside", "inside"), "de": ("aussen", "innen")}[lang]
+    title = {"en": "A ray hits the plane from outside at v + s w",
+             "de": "Ein Strahl trifft die Ebene von aussen in v + s w"}[lang]
+    f = Figure(620, 340, 60.0, (40, 250), title)
+    f.raw(f'<rect x="0" y="{fmt(f.px((0, 0))[1])}" width="620" height="{fmt(340 - f.px((0, 0))[1])}" fill="{SHADE}"/>')
+    f.line((-0.7, 0), (9.7, 0), INK, 2.2)
+    f.text((6.85, 0), "^n · ^x + d = 0", dy=-10, size=17)
+    f.text((0.0, 3.2), "\\" + outside + ":  ^n · ^x + d > 0", dx=0, dy=0, size=16)
+    f.text((0.0, -1.25), "\\" + inside + ":  ^n · ^x + d < 0", dx=0, dy=0, size=16, colour=MUTED)
+    n = (0, 1)
+    base = (6.6, 0)
+    f.arrow(base, add(base, mul(1.3, n)), NORMAL)
+    f.text(add(base, mul(1.3, n)), "^n", colour=NORMAL, dx=8, dy=6)
+    # a ray from outside, running against n: n·w < 0
+    v, w = (1.2, 2.5), (1.1, -0.8)
+    s = -(0 + dot(n, v)) / dot(n, w)
+    hit = add(v, mul(s, w))
+    f.line(v, hit, RAY, 1.8)
+    f.line(hit, add(v, mul(s + 0.7, w)), RAY, 1.2, dash="4 3")
+    f.arrow(v, add(v, w), RAY, 2.6)
+    f.dot(v)
+    f.text(v, "^v", dx=-24, dy=0)
+    f.text(add(v, w), "^w", colour=RAY, dx=8, dy=-2)
+    f.dot(hit, RAY)
+    f.text(hit, "^v + s^w", colour=RAY, dx=10, dy=-10)
+    f.text(add(v, mul(1.6, w)), "^n · ^w < 0", colour=RAY, dx=14, dy=4, size=15)
+    # a ray from inside: never a hit
+    v2, w2 = (8.9, -1.0), (0.25, 1.2)
+    f.line(v2, add(v2, mul(2.2, w2)), MUTED, 1.5, dash="6 4")
+    f.arrow(v2, add(v2, mul(0.6, w2)), MUTED, 2)
+    f.dot(v2, MUTED)
+    f.text(add(v2, mul(2.2, w2)), "^n · ^w > 0", colour=MUTED, anchor="end", dx=-8, dy=4, size=15)
+    return f
+
+
+def slab_panel(f, dx_shift, v, w, lower, upper, caption, offsets):
+    """One panel of the slab test: the box (a rectangle), its four lines and the ray."""
+    shift = lambda p: (p[0] + dx_shift, p[1])
+    lo, up = shift(lower), shift(upper)
+    # the slab lines, dashed, across the panel
+    for x in (lo[0], up[0]):
+        f.line((x, -0.4), (x, 5.0), MUTED, 1, dash="5 4")
+    for y in (lo[1], up[1]):
+        f.line((dx_shift - 0.2, y), (dx_shift + 4.9, y), MUTED, 1, dash="5 4")
+    f.rect(lo, up, INK, fill=FILL, width=1.8)
+    f.dot(lo)
+    f.dot(up)
+    f.text(lo, "^p", dx=-22, dy=-6)
+    f.text(up, "^q", dx=6, dy=-8)
+    vv = shift(v)
+    ts = {}
+    for i, name in ((0, "x"), (1, "y")):
+        tp = (lower[i] - v[i]) / w[i]
+        tq = (upper[i] - v[i]) / w[i]
+        ts[name] = (tp, tq)
+    tmin = max(min(ts["x"]), min(ts["y"]))
+    tmax = min(max(ts["x"]), max(ts["y"]))
+    t_end = max(max(ts["x"]), max(ts["y"])) + 0.3
+    f.line(vv, add(vv, mul(t_end, w)), RAY, 1.6)
+    if tmin <= tmax:
+        f.line(add(vv, mul(tmin, w)), add(vv, mul(tmax, w)), RAY, 4.5)
+    f.arrow(vv, add(vv, mul(0.35, w)), RAY, 2.4)
+    f.dot(vv)
+    f.text(vv, "^v", dx=-8, dy=24)
+    f.text(add(vv, mul(0.35, w)), "^w", colour=RAY, dx=-26, dy=-2)
+    for name in ("x", "y"):
+        for k, t in enumerate(ts[name]):
+            p = add(vv, mul(t, w))
+            f.dot(p, RAY, 3)
+            label = ("t_{p,%s}" if k == 0 else "t_{q,%s}") % name
+            ox, oy = offsets[label]
+            f.text(p, label, colour=RAY, dx=ox, dy=oy, size=16)
+    # the two parameter intervals on a t axis below the drawing
+    scale = 4.2 / (t_end + 0.2)
+    tx = lambda t: dx_shift + 0.35 + scale * t
+    f.line((tx(0), -1.45), (tx(t_end + 0.2), -1.45), INK, 1.2, arrow=True)
+    f.text((tx(t_end + 0.2), -1.45), "t", dx=-4, dy=20, size=16)
+    f.line((tx(0), -1.38), (tx(0), -1.52), INK, 1.2)
+    f.text((tx(0), -1.45), "0", anchor="middle", dy=20, size=14)
+    for row, name in ((-0.75, "x"), (-1.1, "y")):
+        a, b = sorted(ts[name])
+        f.line((tx(a), row), (tx(b), row), NORMAL if name == "x" else LIGHT, 5)
+        f.text((tx(0), row), name, anchor="end", dx=-6, dy=5, size=15)
+    if tmin <= tmax:
+        f.rect((tx(tmin), -1.2), (tx(tmax), -0.65), INK, width=1, dash="3 2")
+    f.text((dx_shift + 2.45, -2.1), caption, anchor="middle", size=16)
+    return tmin, tmax
+
+
+def slab():
+    """The slab test in 2D: a hit (the t intervals overlap) and a miss (they do not)."""
+    f = Figure(700, 440, 62.0, (30, 300), "The slab test in 2D: entry and exit parameters of the ray")
+    below_right, above_left = (6, 22), (-52, -6)
+    slab_panel(f, 0.0, (0.3, 0.2), (1.0, 0.62), (1.5, 1.3), (3.6, 2.8), "t_{min} ≤ t_{max}",
+               {"t_{p,x}": below_right, "t_{q,x}": below_right, "t_{p,y}": below_right, "t_{q,y}": below_right})
+    slab_panel(f, 5.5, (0.2, 0.2), (1.0, 1.05), (2.2, 0.9), (4.2, 2.1), "t_{min} > t_{max}",
+               {"t_{p,x}": (8, 2), "t_{q,x}": above_left, "t_{p,y}": below_right, "t_{q,y}": above_left})
+    f.line((5.15, -2.3), (5.15, 4.9), MUTED, 1)
+    return f
+
+
+def box_normal():
+    """The box normal: move P into the cube [-1/2, 1/2]^3 and read off the largest component."""
+    f = Figure(620, 330, 42.0, (20, 240), "The box normal: P mapped to the unit cube gives P'")
+    lower, upper = (0.6, 0.6), (6.2, 3.6)
+    c = mul(0.5, add(lower, upper))
+    f.rect(lower, upper, INK, fill=FILL, width=1.8)
+    f.dot(lower)
+    f.dot(upper)
+    f.text(lower, "^p", dx=-20, dy=18)
+    f.text(upper, "^q", dx=6, dy=-8)
+    f.dot(c)
+    f.text(c, "^c", dx=-18, dy=20)
+    P = (upper[0], 2.6)
+    f.line(c, P, MUTED, 1.2, dash="4 3")
+    f.dot(P, RAY)
+    f.text(P, "^P", dx=-28, dy=-8, colour=RAY)
+    f.arrow(P, add(P, (1.2, 0)), NORMAL)
+    f.text(add(P, (1.2, 0)), "^n", colour=NORMAL, dx=4, dy=-8)
+    # the map
+    f.text((7.0, -1.3), "^P′ = (^P − ^c) ⊘ (^q − ^p)", anchor="middle", size=17)
+    f.arrow((7.7, 2.1), (8.9, 2.1), INK, 1.6)
+    # the unit square around its own centre
+    u0 = (11.2, 2.1)
+    half = 1.3  # 1/2 drawn as 1.3 units
+    f.rect(add(u0, (-half, -half)), add(u0, (half, half)), INK, fill=FILL, width=1.8)
+    f.line(add(u0, (-half - 0.5, 0)), add(u0, (half + 0.5, 0)), MUTED, 1)
+    f.line(add(u0, (0, -half - 0.5)), add(u0, (0, half + 0.5)), MUTED, 1)
+    f.text(add(u0, (half, 0)), "½", dx=4, dy=20, size=15)
+    f.text(add(u0, (-half, 0)), "−½", dx=-30, dy=20, size=15)
+    f.text(add(u0, (0, half)), "½", dx=6, dy=-4, size=15)
+    f.text(add(u0, (0, -half)), "−½", dx=6, dy=18, size=15)
+    rel = ((P[0] - c[0]) / (upper[0] - lower[0]), (P[1] - c[1]) / (upper[1] - lower[1]))
+    Pp = add(u0, mul(2 * half, rel))
+    f.line(u0, Pp, MUTED, 1.2, dash="4 3")
+    f.dot(Pp, RAY)
+    f.text(Pp, "^P′", dx=-34, dy=-8, colour=RAY)
+    f.arrow(Pp, add(Pp, (1.1, 0)), NORMAL)
+    f.text(add(Pp, (1.1, 0)), "^n", colour=NORMAL, dx=4, dy=-8)
+    f.text(u0, "|P′_x| = ½ > |P′_y|", anchor="middle", dx=0, dy=94, size=15)
+    return f
+
+
+def mirror():
+    """Perfect reflection: c' is the mirror image of c about the normal n."""
+    f = Figure(620, 330, 70.0, (310, 270), "Mirror reflection: c' = 2 (n·c) n - c")
+    f.raw(f'<rect x="0" y="270" width="620" height="60" fill="{SHADE}"/>')
+    f.line((-4.2, 0), (4.2, 0), INK, 2.2)
+    for k in range(-20, 21):
+        x = 0.2 * k
+        f.line((x, 0), (x - 0.15, -0.15), MUTED, 1)
+    P = (0, 0)
+    n = (0, 1)
+    c = unit((-1.2, 1.0))
+    L = 2.6
+    cp = sub(mul(2 * dot(n, c), n), c)
+    proj = mul(dot(n, c), n)
+    # the incoming ray from the camera
+    cam = mul(L * 1.45, c)
+    f.line(cam, P, RAY, 1.6)
+    f.dot(cam, INK, 4.5)
+    f.text(cam, "^v", dx=-22, dy=0)
+    f.arrow(P, mul(L, c), RAY)
+    f.text(mul(L, c), "^c", colour=RAY, dx=-22, dy=18)
+    f.arrow(P, mul(L, n), NORMAL)
+    f.text(mul(L, n), "^n", colour=NORMAL, dx=8, dy=-2)
+    f.arrow(P, mul(L, cp), MIRROR)
+    f.text(mul(L, cp), "^c′", colour=MIRROR, dx=8, dy=16)
+    f.line(mul(L, cp), add(mul(L, cp), mul(1.1, cp)), MIRROR, 1.6, dash="5 4")
+    # the construction: c and c' share the part along n
+    f.line(mul(L, c), mul(L, proj), MUTED, 1.2, dash="4 3")
+    f.line(mul(L, proj), mul(L, cp), MUTED, 1.2, dash="4 3")
+    f.dot(mul(L, proj), NORMAL, 3.5)
+    f.text(mul(L, proj), "(^n · ^c) ^n", colour=NORMAL, dx=10, dy=20, size=16)
+    a_n = math.pi / 2
+    a_c = math.atan2(c[1], c[0])
+    a_cp = math.atan2(cp[1], cp[0])
+    f.arc(P, 0.7, a_n, a_c)
+    f.arc(P, 0.85, a_cp, a_n)
+    f.text(mul(1.0, (math.cos((a_n + a_c) / 2), math.sin((a_n + a_c) / 2))), "α", dx=-6, dy=4, size=17)
+    f.text(mul(1.15, (math.cos((a_n + a_cp) / 2), math.sin((a_n + a_cp) / 2))), "α", dx=-2, dy=4, size=17)
+    f.dot(P)
+    f.text(P, "^P", dx=-8, dy=26)
+    return f
+
+
+FIGURES = {
+    "raytracing-en.svg": lambda: raytracing("en"),
+    "raytracing-de.svg": lambda: raytracing("de"),
+    "sphere.svg": sphere,
+    "light.svg": light,
+    "plane-en.svg": lambda: plane("en"),
+    "plane-de.svg": lambda: plane("de"),
+    "slab.svg": slab,
+    "box-normal.svg": box_normal,
+    "mirror.svg": mirror,
+}
+
+
+def main(argv):
+    check = "--check" in argv[1:]
+    unknown = [a for a in argv[1:] if a != "--check"]
+    if unknown:
+        print(f"usage: {argv[0]} [--check]", file=sys.stderr)
+        return 2
+    stale = []
+    for name, make in FIGURES.items():
+        text = make().svg()
+        path = OUT / name
+        if check:
+            if not path.exists() or path.read_text(encoding="utf-8") != text:
+                stale.append(name)
+        else:
+            OUT.mkdir(parents=True, exist_ok=True)
+            path.write_text(text, encoding="utf-8", newline="\n")
+    if check:
+        if stale:
+            print("stale figures (run python3 tools/make_figures.py): " + ", ".join(stale))
+            return 1
+        print(f"all {len(FIGURES)} figures are up to date")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
