@@ -24,6 +24,7 @@ RT_SCENE(meine_erste_szene, "ein Schneemann und eine Spiegelkugel (Beispiel der 
 
     // Eine Spiegelkugel: ein wenig eigene Farbe, vor allem Spiegelung.
     scene.add(rt::Sphere({-1.5, -2.0, 0.6}, 0.6, {.color = {1.0, 1.0, 1.0}, .ambient = 0.1, .reflection = 0.9}));
+
     // Der Himmel: eine Ebene weit hinter dem Schneemann, der Kamera zugewandt
     // (n zeigt nach -x), nur in ihrer eigenen Farbe (ambient 1, kein diffuses Licht).
     const rt::Vec3 himmel{0.55, 0.75, 1.0};

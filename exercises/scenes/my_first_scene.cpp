@@ -24,6 +24,7 @@ RT_SCENE(my_first_scene, "a snowman and a mirror ball (worked example of the sce
 
     // A mirror ball: a little colour of its own, mostly reflection.
     scene.add(rt::Sphere({-1.5, -2.0, 0.6}, 0.6, {.color = {1.0, 1.0, 1.0}, .ambient = 0.1, .reflection = 0.9}));
+
     // The sky: a plane far behind the snowman, facing the camera (n points to -x),
     // lit by nothing but its own colour (ambient 1, no diffuse light).
     const rt::Vec3 sky{0.55, 0.75, 1.0};
