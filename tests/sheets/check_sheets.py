@@ -30,6 +30,7 @@ the student creates, external headers, Python names) in a comment
 """
 
 import argparse
+import os
 import re
 import subprocess
 import sys
@@ -57,6 +58,7 @@ class Checker:
         self.errors = []
         self.notes = []
         self.sources = self._read_sources()
+        self.file_names = self._file_names()
         self.scenes = set(re.findall(r"RT_SCENE\(\s*(\w+)\s*,", self.sources))
         self.stubs = self._read_stubs()
         self.code_exercises = set(self.stubs)
@@ -67,6 +69,14 @@ class Checker:
 
     def rel(self, path):
         return path.relative_to(self.repo).as_posix()
+
+    def _file_names(self):
+        """The names of all files of the repository, for bare names like `sphere.cpp`."""
+        names = set()
+        for folder, subfolders, files in os.walk(self.repo):
+            subfolders[:] = [d for d in subfolders if not d.startswith((".git", "build"))]
+            names.update(files)
+        return names
 
     def _read_sources(self):
         texts = []
@@ -280,8 +290,7 @@ class Checker:
             return
         if (self.repo / path).exists():
             return
-        if "/" not in path and any(p.name == path for p in self.repo.rglob(path)
-                                   if ".git" not in p.parts and "build" not in p.parts[len(self.repo.parts):][:1]):
+        if "/" not in path and path in self.file_names:
             return
         self.error(where, f"the file '{span}' does not exist")
 
