@@ -340,8 +340,9 @@ class Checker:
                 self.error(where, "the sheet names the grader, but there is no grader/ folder")
             elif (self.repo / "grader" / "CMakeLists.txt").exists():
                 cmake = (self.repo / "grader" / "CMakeLists.txt").read_text(encoding="utf-8")
-                if not re.search(r"add_executable\(\s*grader\b", cmake):
-                    self.error(where, "grader/CMakeLists.txt declares no executable 'grader'")
+                # add_executable(grader ...), or a helper function called with the name grader
+                if not re.search(r"\(\s*grader(?![\w-])|OUTPUT_NAME\s+grader(?![\w-])", cmake):
+                    self.error(where, "grader/CMakeLists.txt declares no program 'grader'")
             return
         top = (self.repo / "CMakeLists.txt").read_text(encoding="utf-8")
         if not re.search(rf"rt_add_render\(\s*{re.escape(program)}\s|add_executable\(\s*{re.escape(program)}\s", top):

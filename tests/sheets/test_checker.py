@@ -8,15 +8,17 @@ Works on a copy of the folders the checker reads, in a temporary folder.
 """
 
 import argparse
+import contextlib
+import importlib.util
+import io
 import shutil
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
 COPIED = ["CMakeLists.txt", "core", "student", "reference", "tools", "grader", "exercises", "tests/sheets"]
 
-# (what is broken, file, text to replace, replacement or None to delete the file, expected message)
+# (what is broken, file, text to replace ("" writes the file anew, None deletes it), replacement, expected message)
 MUTANTS = [
     ("a German sheet is missing", "exercises/de/06-quader.md", None, None, "sheet 06 is missing in exercises/de/"),
     ("an exercise is renumbered", "exercises/de/04-licht.md", "## Aufgabe 5", "## Aufgabe 6",
@@ -50,6 +52,8 @@ MUTANTS = [
      "double Plane::intersect(const Vec3& v, const Vec3& w) const {",
      "double Plane::intersect(const Vec3& origin, const Vec3& w) const {", "does not name the exact signature"),
     ("the grader folder is gone", "grader", None, None, "there is no grader/ folder"),
+    ("the grader's CMake file has no grader", "grader/CMakeLists.txt", "", "add_executable(grader-reference main.cpp)\n",
+     "declares no program 'grader'"),
 ]
 
 
@@ -64,9 +68,14 @@ def copy_repo(repo, target):
 
 
 def run_checker(copy):
-    run = subprocess.run([sys.executable, str(copy / "tests" / "sheets" / "check_sheets.py"), "--repo", str(copy)],
-                         capture_output=True, text=True, timeout=60)
-    return run.returncode, run.stdout + run.stderr
+    """Runs the copy's checker in this process (a new interpreter per run would cost more than the check)."""
+    spec = importlib.util.spec_from_file_location("check_sheets", copy / "tests" / "sheets" / "check_sheets.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    output = io.StringIO()
+    with contextlib.redirect_stdout(output), contextlib.redirect_stderr(output):
+        code = module.main(["check_sheets.py", "--repo", str(copy)])
+    return code, output.getvalue()
 
 
 def main(argv):
@@ -86,6 +95,8 @@ def main(argv):
             path = copy / file
             if old is None:
                 shutil.rmtree(path) if path.is_dir() else path.unlink()
+            elif old == "":
+                path.write_text(new, encoding="utf-8")
             else:
                 text = path.read_text(encoding="utf-8")
                 if old not in text:
