@@ -1,0 +1,106 @@
+// Exercise 10: reflection_shader(c, n, p, scene, depth), the colour a mirror
+// at p shows: what the reflected ray p + t c' meets first, shaded with the
+// same depth, or black.
+//
+// The scenes here are made of boxes (their intersect is given code), so that
+// these checks need no other exercise than the box normal (8) and the
+// reflected direction (9).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/scene.h"
+#include "core/shading.h"
+#include "grader/check_support.h"
+
+namespace rt::grader {
+namespace {
+
+const Vec3 black{0, 0, 0}, white{1, 1, 1}, red{1, 0, 0}, green{0, 1, 0};
+const Vec3 up{0, 0, 1};
+const Vec3 origin{0, 0, 0};
+
+Scene empty_scene() { return Scene(Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * pi)); }
+
+// A mirror floor (top face z = 0) with a red box where the mirror image of
+// the view direction c = (-1, 0, 1)/√2 points, and a green one where c itself points.
+Scene wall_scene() {
+    Scene scene = empty_scene();
+    scene.add(Box({-10, -10, -1}, {10, 10, 0}, {.color = white, .ambient = 0.0, .reflection = 1.0}));
+    scene.add(Box({4, -1, 4}, {6, 1, 6}, {.color = red, .ambient = 1.0}));
+    scene.add(Box({-6, -1, 4}, {-4, 1, 6}, {.color = green, .ambient = 1.0}));
+    return scene;
+}
+
+// Two half-silvered mirrors facing each other, the floor z = 0 and the
+// ceiling z = 1. Looking straight down, each reflection adds half of the
+// rest: with k more reflections allowed the mirror shows 1 - 0.5^(k+1).
+Scene facing_mirrors() {
+    Scene scene = empty_scene();
+    const Object half{.color = white, .ambient = 0.5, .reflection = 0.5};
+    scene.add(Box({-10, -10, -1}, {10, 10, 0}, half));
+    scene.add(Box({-10, -10, 1}, {10, 10, 2}, half));
+    return scene;
+}
+
+double brightness_after(int depth) { return 1.0 - std::pow(0.5, depth + 1); }
+
+std::string given(const Vec3& c, int depth, const std::string& scene) {
+    return tr("ex10.given", {{"c", show_vector(c)}, {"n", show_vector(up)}, {"p", show_vector(origin)},
+                             {"depth", std::to_string(depth)}, {"scene", scene}});
+}
+
+void fail_colour(std::string_view hint, const Vec3& c, int depth, const std::string& scene, const Vec3& expected,
+                 const Vec3& got) {
+    fail_check(hint, given(c, depth, scene) + ": " + expected_got(show_vector(expected), show_vector(got)));
+}
+
+}  // namespace
+
+TEST_SUITE("ex10") {
+    TEST_CASE("ex10.implemented") {
+        const Scene scene = wall_scene();
+        if (!(reflection_shader(normalize(Vec3{-1, 0, 1}), up, origin, scene, max_recursion_depth) == black)) return;
+        fail_check("ex10.hint.not_implemented",
+                   tr("common.stub_answer", {{"function", "reflection_shader"}, {"value", "(0, 0, 0)"}}));
+    }
+
+    TEST_CASE("ex10.mirror_shows_wall") {
+        const Scene scene = wall_scene();
+        const Vec3 c = normalize(Vec3{-1, 0, 1});
+        const Vec3 got = reflection_shader(c, up, origin, scene, max_recursion_depth);
+        if (close(got, red, 1e-12)) return;
+        std::string_view hint = "ex10.hint.wrong_colour";
+        if (!is_finite(got)) hint = "ex10.hint.nan";
+        else if (close(got, green, 1e-12)) hint = "ex10.hint.used_c";
+        else if (got == black) hint = "ex10.hint.lost";
+        fail_colour(hint, c, max_recursion_depth, tr("ex10.wall_scene"), red, got);
+    }
+
+    TEST_CASE("ex10.miss_is_black") {
+        const Scene scene = wall_scene();
+        for (const Vec3& c : {normalize(Vec3{1, 1, 1}), normalize(Vec3{0, -1, 2})}) {
+            const Vec3 got = reflection_shader(c, up, origin, scene, max_recursion_depth);
+            if (got == black) continue;
+            fail_colour(is_finite(got) ? "ex10.hint.miss_not_black" : "ex10.hint.nan", c, max_recursion_depth,
+                        tr("ex10.wall_scene"), black, got);
+        }
+    }
+
+    TEST_CASE("ex10.depth_passed_on") {
+        const Scene scene = facing_mirrors();
+        for (int depth : {0, 1, 2, max_recursion_depth}) {
+            const Vec3 expected = brightness_after(depth) * white;
+            const Vec3 got = reflection_shader(up, up, origin, scene, depth);
+            if (close(got, expected, 1e-12)) continue;
+            std::string_view hint = "ex10.hint.wrong_colour";
+            if (!is_finite(got)) hint = "ex10.hint.nan";
+            else if (got == black) hint = "ex10.hint.lost";
+            else if (close(got, brightness_after(depth - 1) * white, 1e-12)) hint = "ex10.hint.depth_decreased";
+            else if (got.x == got.y && got.y == got.z) hint = "ex10.hint.depth_ignored";
+            fail_colour(hint, up, depth, tr("ex10.mirror_scene"), expected, got);
+        }
+    }
+}
+
+}  // namespace rt::grader

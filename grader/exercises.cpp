@@ -1,0 +1,68 @@
+#include "grader/exercises.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace rt::grader {
+
+const std::vector<Exercise>& exercises() {
+    static const std::vector<Exercise> list = {
+        {2, "ex02", "Sphere::intersect", "sphere.cpp", {"example1"}, {}},
+        {4, "ex04", "Sphere::get_normal", "sphere.cpp", {"example2"}, {}},
+        {5, "ex05", "diffuse_shader", "shading.cpp", {"example2"}, {}},
+        {7, "ex07", "Plane::intersect", "plane.cpp", {"example3"}, {}},
+        {8, "ex08", "Box::get_normal", "box.cpp", {"example4"}, {}},
+        {9, "ex09", "reflected_direction", "shading.cpp", {"example5", "main"}, {}},
+        // The reflection checks look into mirror boxes: they call the box
+        // normal (8) and the reflected direction (9) too.
+        {10, "ex10", "reflection_shader", "shading.cpp", {"example5", "main"}, {8, 9}},
+    };
+    return list;
+}
+
+const std::vector<int>& theory_exercises() {
+    static const std::vector<int> list = {1, 3, 6};
+    return list;
+}
+
+// Every shader calls get_normal, so a scene with spheres runs exercise 4
+// even where no light falls (example1). Boxes in example5 are lit by
+// ambient light only: their normal is computed but does not matter.
+const std::vector<GradedScene>& graded_scenes() {
+    static const std::vector<GradedScene> list = {
+        {"example1", {2}, {2, 4}},
+        {"example2", {2, 4, 5}, {2, 4, 5}},
+        {"example3", {2, 4, 5, 7}, {2, 4, 5, 7}},
+        {"example4", {5, 7, 8}, {5, 7, 8}},
+        {"example5", {2, 4, 5, 7, 9, 10}, {2, 4, 5, 7, 8, 9, 10}},
+        {"main", {2, 4, 5, 7, 8, 9, 10}, {2, 4, 5, 7, 8, 9, 10}},
+    };
+    return list;
+}
+
+const Exercise* find_exercise(int number) {
+    for (const Exercise& e : exercises())
+        if (e.number == number) return &e;
+    return nullptr;
+}
+
+const GradedScene* find_graded_scene(std::string_view name) {
+    for (const GradedScene& s : graded_scenes())
+        if (s.name == name) return &s;
+    return nullptr;
+}
+
+int parse_exercise(std::string_view text) {
+    if (text.size() >= 2 && std::tolower(static_cast<unsigned char>(text[0])) == 'e' &&
+        std::tolower(static_cast<unsigned char>(text[1])) == 'x')
+        text.remove_prefix(2);
+    if (text.empty() || text.size() > 3) return 0;
+    int number = 0;
+    for (char c : text) {
+        if (!std::isdigit(static_cast<unsigned char>(c))) return 0;
+        number = number * 10 + (c - '0');
+    }
+    return number;
+}
+
+}  // namespace rt::grader

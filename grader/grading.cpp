@@ -1,0 +1,503 @@
+#include "grader/grading.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/scene_registry.h"
+#include "grader/child.h"
+#include "grader/image_compare.h"
+#include "grader/messages.h"
+#include "grader/protocol.h"
+#include "grader/references.h"
+#include "grader/render_check.h"
+
+namespace fs = std::filesystem;
+
+namespace rt::grader {
+
+std::string_view outcome_name(Outcome outcome) {
+    switch (outcome) {
+        case Outcome::passed: return "passed";
+        case Outcome::failed: return "failed";
+        case Outcome::blocked: return "blocked";
+        case Outcome::crashed: return "crashed";
+        case Outcome::timed_out: return "timed_out";
+        case Outcome::not_run: return "not_run";
+    }
+    return "?";
+}
+
+int ExerciseResult::count(bool images, bool passed_only) const {
+    int n = 0;
+    for (const CheckResult& c : checks)
+        if (c.image == images && (!passed_only || c.outcome == Outcome::passed)) ++n;
+    return n;
+}
+
+bool ExerciseResult::passed() const {
+    return std::all_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.outcome == Outcome::passed; });
+}
+
+bool ExerciseResult::unit_checks_passed() const { return count(false, true) == count(false, false); }
+
+bool ExerciseResult::unit_checks_crashed() const {
+    return std::any_of(checks.begin(), checks.end(), [](const CheckResult& c) {
+        return !c.image && (c.outcome == Outcome::crashed || c.outcome == Outcome::timed_out);
+    });
+}
+
+bool GradingReport::all_passed() const {
+    return std::all_of(exercises.begin(), exercises.end(), [](const ExerciseResult& e) { return e.passed(); });
+}
+
+namespace {
+
+// A private folder for the children's records and pixels, removed at the end.
+class WorkFolder {
+public:
+    WorkFolder() {
+        static int counter = 0;
+        path_ = fs::temp_directory_path() /
+                ("rt-grader-" + std::to_string(process_id()) + "-" + std::to_string(++counter));
+        fs::create_directories(path_);
+    }
+    ~WorkFolder() {
+        std::error_code ignored;
+        fs::remove_all(path_, ignored);
+    }
+    WorkFolder(const WorkFolder&) = delete;
+    WorkFolder& operator=(const WorkFolder&) = delete;
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+private:
+    fs::path path_;
+};
+
+std::string read_tail(const std::string& path, std::size_t max_chars = 600) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream content;
+    content << in.rdbuf();
+    std::string text = content.str();
+    if (text.size() > max_chars) text = "..." + text.substr(text.size() - max_chars);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    return text;
+}
+
+std::string with_hint(const std::string& details, std::string_view hint) {
+    const std::string text = hint.empty() ? std::string() : tr(hint);
+    if (text.empty()) return details;
+    return details + "\n" + tr("ui.hint", {{"hint", text}});
+}
+
+// The hint for a crash or a time-out in an exercise: its own, if it has one.
+std::string_view trouble_hint(std::string_view exercise_id, std::string_view kind) {
+    static std::set<std::string> keys;  // owns the strings the views point into
+    const std::string own = std::string(exercise_id) + ".hint." + std::string(kind);
+    if (has_message(own)) return *keys.insert(own).first;
+    return kind == "crash" ? "common.hint.crash" : "common.hint.timeout";
+}
+
+std::string printed_output(const std::string& log) {
+    const std::string tail = read_tail(log);
+    return tail.empty() ? std::string() : "\n" + tr("ui.printed", {{"output", tail}});
+}
+
+std::string crash_text(const ChildOutcome& outcome) {
+    const std::string key = "signal." + outcome.crash_name;
+    const std::string description = has_message(key) ? tr(key) : tr("signal.other");
+    return tr("ui.crashed", {{"signal", outcome.crash_name}, {"description", description}});
+}
+
+std::string exception_text(const std::string& what, const ChildLimits& limits) {
+    if (what == "std::bad_alloc") return tr("ui.out_of_memory", {{"limit", std::to_string(limits.memory_mb)}});
+    return tr("ui.exception", {{"what", what}});
+}
+
+std::string seconds_text(double seconds) {
+    std::ostringstream text;
+    text << seconds;
+    return text.str();
+}
+
+// ---- unit checks ------------------------------------------------------------------
+
+struct UnitRun {
+    const GradingSettings& settings;
+    const WorkFolder& work;
+    const Exercise& exercise;
+    std::map<std::string, CheckResult> done;
+
+    CheckResult& result(const std::string& name) {
+        CheckResult& r = done[name];
+        r.id = name;
+        r.title = tr(name);
+        return r;
+    }
+
+    // One child runs the checks `names`; returns false if it did not get through all of them.
+    bool run_once(const std::vector<std::string>& names, int attempt, bool& timed_out) {
+        const std::string tag = std::string(exercise.id) + "-" + std::to_string(attempt);
+        const std::string records = work.file(tag + ".txt"), log = work.file(tag + ".log");
+        std::string only;
+        for (const std::string& n : names) only += (only.empty() ? "" : ",") + n;
+        const ChildOutcome outcome = run_child(settings.program,
+                                               {"--internal-child", "unit", std::string(exercise.id), "--result", records,
+                                                "--only", only, "--lang", std::string(language_code(current_language())),
+                                                "--seed", std::to_string(settings.seed)},
+                                               settings.limits, log);
+        if (outcome.kind == ChildOutcome::Kind::failed_to_start) throw std::runtime_error(outcome.error);
+        std::string running;
+        bool finished = false;
+        for (const Record& r : read_records(records)) {
+            if (r.empty()) continue;
+            if (r[0] == "start" && r.size() >= 2) running = r[1];
+            else if (r[0] == "done") finished = true;
+            else if (r[0] == "pass" && r.size() >= 2) result(r[1]).outcome = Outcome::passed, running.clear();
+            else if (r[0] == "fail" && r.size() >= 4) {
+                CheckResult& c = result(r[1]);
+                c.outcome = Outcome::failed, c.hint = r[2], c.message = with_hint(r[3], c.hint);
+                running.clear();
+            } else if (r[0] == "exception" && r.size() >= 3) {
+                CheckResult& c = result(r[1]);
+                c.outcome = Outcome::crashed, c.hint = "common.hint.exception";
+                c.message = with_hint(exception_text(r[2], settings.limits), c.hint) + printed_output(log);
+                running.clear();
+            }
+        }
+        timed_out = outcome.kind == ChildOutcome::Kind::timed_out;
+        if (finished && outcome.kind == ChildOutcome::Kind::exited) return true;
+        // The child ended in the middle of a check: that check is the culprit.
+        if (running.empty()) running = names.front();
+        CheckResult& culprit = result(running);
+        if (timed_out) {
+            culprit.outcome = Outcome::timed_out, culprit.hint = std::string(trouble_hint(exercise.id, "timeout"));
+            culprit.message = tr("ui.timed_out", {{"seconds", seconds_text(settings.limits.timeout_seconds)}});
+        } else if (outcome.kind == ChildOutcome::Kind::crashed) {
+            culprit.outcome = Outcome::crashed, culprit.hint = std::string(trouble_hint(exercise.id, "crash"));
+            culprit.message = crash_text(outcome);
+        } else {
+            culprit.outcome = Outcome::crashed, culprit.hint = "common.hint.exit";
+            culprit.message = tr("ui.exited", {{"code", std::to_string(outcome.exit_code)}});
+        }
+        culprit.message = with_hint(culprit.message, culprit.hint) + printed_output(log);
+        return false;
+    }
+
+    std::vector<CheckResult> run() {
+        const std::vector<std::string> names = list_checks(std::string(exercise.id));
+        std::vector<std::string> remaining = names;
+        int timeouts = 0;
+        for (int attempt = 0; !remaining.empty(); ++attempt) {
+            bool timed_out = false;
+            const bool complete = run_once(remaining, attempt, timed_out);
+            std::erase_if(remaining, [&](const std::string& n) { return done.count(n) != 0; });
+            if (complete) break;
+            if (timed_out && ++timeouts >= 2) break;  // do not wait for every endless loop
+        }
+        std::vector<CheckResult> results;
+        for (const std::string& name : names) {
+            const bool ran = done.count(name) != 0;
+            CheckResult& c = result(name);
+            if (!ran) c.message = tr("ui.not_run");
+            results.push_back(c);
+        }
+        return results;
+    }
+};
+
+// ---- image checks -----------------------------------------------------------------
+
+struct RenderResult {
+    bool ok = false;
+    Outcome outcome = Outcome::crashed;  // when !ok
+    std::string message;                 // when !ok
+    CheckedRender render;
+};
+
+RenderResult render_in_child(const GradingSettings& settings, const WorkFolder& work, const std::string& scene) {
+    const std::string records = work.file("render-" + scene + ".txt"), log = work.file("render-" + scene + ".log");
+    const std::string pixels = work.file("render-" + scene + ".rgb");
+    const ChildOutcome outcome =
+        run_child(settings.program, {"--internal-child", "render", scene, "--result", records, "--pixels", pixels},
+                  settings.limits, log);
+    if (outcome.kind == ChildOutcome::Kind::failed_to_start) throw std::runtime_error(outcome.error);
+    RenderResult result;
+    bool finished = false;
+    for (const Record& r : read_records(records)) {
+        if (r.empty()) continue;
+        if (r[0] == "done") finished = true;
+        else if (r[0] == "exception" && r.size() >= 2) result.message = exception_text(r[1], settings.limits);
+        else if (r[0] == "colours" && r.size() >= 6) {
+            result.render.nan_pixels = std::stoll(r[1]), result.render.infinite_pixels = std::stoll(r[2]);
+            result.render.first_bad_row = std::stoi(r[3]), result.render.first_bad_column = std::stoi(r[4]);
+        } else if (r[0] == "coverage" && r.size() >= 5) {
+            for (std::size_t k = 0; k < 4; ++k) result.render.coverage[k] = std::stoll(r[k + 1]);
+        }
+    }
+    const std::string what = tr("ui.rendering", {{"scene", scene}});
+    if (outcome.kind == ChildOutcome::Kind::timed_out) {
+        result.outcome = Outcome::timed_out;
+        result.message = what + ": " + tr("ui.timed_out", {{"seconds", seconds_text(settings.limits.timeout_seconds)}});
+        result.message = with_hint(result.message, "common.hint.timeout") + printed_output(log);
+        return result;
+    }
+    if (outcome.kind == ChildOutcome::Kind::crashed) {
+        result.message = with_hint(what + ": " + crash_text(outcome), "common.hint.crash") + printed_output(log);
+        return result;
+    }
+    if (!result.message.empty() || !finished || outcome.exit_code != 0) {
+        if (result.message.empty()) result.message = tr("ui.exited", {{"code", std::to_string(outcome.exit_code)}});
+        result.message = with_hint(what + ": " + result.message, "common.hint.exception") + printed_output(log);
+        return result;
+    }
+    Image image(grading_width, grading_height);
+    std::ifstream in(pixels, std::ios::binary);
+    in.read(reinterpret_cast<char*>(image.rgb.data()), std::streamsize(image.rgb.size()));
+    if (in.gcount() != std::streamsize(image.rgb.size())) throw std::runtime_error("the render of " + scene + " is incomplete");
+    result.render.image = std::move(image);
+    result.ok = true;
+    return result;
+}
+
+// "your sphere covers 1 204 pixels, the reference 3 318" for each kind of
+// object whose silhouette differs by more than the tolerance allows.
+std::string silhouette_text(const std::string& scene_name, const CheckedRender& render,
+                            const std::array<long long, 4>& reference) {
+    std::array<int, 4> objects{};
+    if (const SceneInfo* info = find_scene(scene_name))
+        for (const SceneObject& o : info->make({}).objects) ++objects[1 + o.shape().index()];
+    std::string text;
+    for (int kind = spheres; kind <= boxes; ++kind) {
+        const long long mine = render.coverage[std::size_t(kind)], theirs = reference[std::size_t(kind)];
+        if (std::llabs(mine - theirs) <= image_tolerance.pixels) continue;
+        const std::string key = std::string("ui.silhouette.") + object_kind_names[kind] +
+                                (objects[std::size_t(kind)] == 1 ? ".one" : ".many");
+        text += "\n" + tr(key, {{"yours", group_digits(mine)}, {"reference", group_digits(theirs)}});
+    }
+    return text.empty() ? text : "\n" + tr("ui.silhouette_heading") + text;
+}
+
+std::string bad_colour_text(const CheckedRender& render) {
+    std::string text;
+    if (render.nan_pixels > 0) text += tr("ui.nan_pixels", {{"count", group_digits(render.nan_pixels)}}) + " ";
+    if (render.infinite_pixels > 0) text += tr("ui.infinite_pixels", {{"count", group_digits(render.infinite_pixels)}}) + " ";
+    return text + tr("ui.first_bad_pixel", {{"row", std::to_string(render.first_bad_row)},
+                                            {"column", std::to_string(render.first_bad_column)}});
+}
+
+struct ScenePictures {
+    std::vector<std::string> paths;  // render, difference, strip
+    Comparison comparison;
+};
+
+ScenePictures write_pictures(const std::string& folder, const std::string& scene, const Image& mine, const Image& reference) {
+    ScenePictures result;
+    result.comparison = compare_images(mine, reference, image_tolerance);
+    const Image difference = difference_picture(mine, reference);
+    const Image strip = side_by_side(mine, reference, difference);
+    const fs::path base(folder);
+    result.paths = {(base / (scene + ".png")).string(), (base / (scene + "-difference.png")).string(),
+                    (base / (scene + "-strip.png")).string()};
+    write_png(result.paths[0], mine);
+    write_png(result.paths[1], difference);
+    write_png(result.paths[2], strip);
+    return result;
+}
+
+void remove_pictures(const std::string& folder, const std::string& scene) {
+    for (const char* suffix : {".png", "-difference.png", "-strip.png"}) {
+        std::error_code ignored;
+        fs::remove(fs::path(folder) / (scene + suffix), ignored);
+    }
+}
+
+void judge_image(CheckResult& check, const RenderResult& rendered, const ScenePictures& pictures,
+                 const ManifestEntry& entry) {
+    check.pictures = pictures.paths;
+    const Comparison& c = pictures.comparison;
+    const CheckedRender& r = rendered.render;
+    const std::string where = tr("ui.pictures", {{"path", pictures.paths[2]}});
+    const double percent = 100.0 * double(c.differing) / double(grading_width * grading_height);
+    std::ostringstream share;
+    share.precision(percent < 1.0 ? 2 : 3);
+    share << percent;
+    const std::string numbers = tr("ui.image_numbers", {{"count", group_digits(c.differing)}, {"percent", share.str()},
+                                                        {"levels", std::to_string(image_tolerance.levels)},
+                                                        {"largest", std::to_string(c.largest)},
+                                                        {"allowed", std::to_string(image_tolerance.pixels)}});
+    if (r.nan_pixels > 0 || r.infinite_pixels > 0) {
+        check.outcome = Outcome::failed, check.hint = "common.hint.bad_colour";
+        check.message = with_hint(bad_colour_text(r), check.hint) + "\n" + where;
+    } else if (!c.passed) {
+        check.outcome = Outcome::failed, check.hint = "common.hint.image";
+        check.message = with_hint(numbers + silhouette_text(entry.scene, r, entry.coverage), check.hint) + "\n" + where;
+    } else {
+        check.outcome = Outcome::passed;
+        check.message = numbers;  // shown with --verbose
+    }
+}
+
+std::string list_numbers(const std::vector<int>& numbers) {
+    std::string text;
+    for (std::size_t k = 0; k < numbers.size(); ++k) {
+        if (k > 0) text += k + 1 == numbers.size() ? tr("ui.and") : ", ";
+        text += std::to_string(numbers[k]);
+    }
+    return text;
+}
+
+std::string needs_text(const std::vector<int>& numbers) {
+    return tr(numbers.size() == 1 ? "ui.needs_one" : "ui.needs_many", {{"list", list_numbers(numbers)}});
+}
+
+// ---- the whole run ----------------------------------------------------------------
+
+// The exercises whose unit checks must run: the requested ones and all
+// those their checks and pictures depend on.
+std::vector<int> unit_exercises(const std::vector<int>& requested) {
+    std::set<int> needed(requested.begin(), requested.end());
+    for (int number : requested) {
+        const Exercise* e = find_exercise(number);
+        needed.insert(e->unit_needs.begin(), e->unit_needs.end());
+        for (std::string_view scene : e->scenes) {
+            const GradedScene* s = find_graded_scene(scene);
+            needed.insert(s->runs.begin(), s->runs.end());
+        }
+    }
+    return {needed.begin(), needed.end()};
+}
+
+struct References {
+    Manifest manifest;
+    std::map<std::string, Image> images;
+};
+
+References load_references(const GradingSettings& settings, const std::vector<int>& requested,
+                           std::vector<std::string>& warnings) {
+    References refs;
+    refs.manifest = read_manifest(settings.references);
+    if (refs.manifest.tolerance != tolerance_text())
+        warnings.push_back(tr("ref.tolerance_changed", {{"made", refs.manifest.tolerance}, {"now", tolerance_text()}}));
+    for (int number : requested)
+        for (std::string_view scene_view : find_exercise(number)->scenes) {
+            const std::string scene(scene_view);
+            if (refs.images.count(scene)) continue;
+            const SceneInfo* info = find_scene(scene);
+            if (info == nullptr) throw std::runtime_error("the scene " + scene + " is not built into the grader");
+            Scene definition = info->make({});
+            definition.camera = definition.camera.with_resolution(grading_width, grading_height);
+            bool changed = false;
+            refs.images[scene] =
+                load_reference(settings.references, refs.manifest, scene, scene_sha256(definition), changed);
+            if (changed) warnings.push_back(tr("ref.definition_changed", {{"scene", scene}}));
+        }
+    return refs;
+}
+
+// The exercises (other than `self`) an image check of `scene` waits for.
+std::vector<int> image_blockers(const GradedScene& scene, int self, const std::map<int, ExerciseResult>& units) {
+    std::set<int> blockers;
+    for (int d : scene.needs)
+        if (d != self && !units.at(d).unit_checks_passed()) blockers.insert(d);
+    for (int d : scene.runs)
+        if (d != self && units.at(d).unit_checks_crashed()) blockers.insert(d);
+    return {blockers.begin(), blockers.end()};
+}
+
+void block_units(ExerciseResult& result, const std::map<int, ExerciseResult>& units) {
+    std::vector<int> failing;
+    for (int d : result.exercise->unit_needs)
+        if (!units.at(d).unit_checks_passed()) failing.push_back(d);
+    if (failing.empty()) return;
+    for (CheckResult& c : result.checks)
+        if (c.outcome == Outcome::failed) {
+            c.outcome = Outcome::blocked, c.blocked_by = failing, c.hint.clear();
+            c.message = needs_text(failing);
+        }
+}
+
+}  // namespace
+
+GradingReport grade(const GradingSettings& settings) {
+    const auto start = std::chrono::steady_clock::now();
+    GradingReport report;
+    report.output = settings.output;
+    std::vector<int> requested = settings.exercises;
+    if (requested.empty())
+        for (const Exercise& e : exercises()) requested.push_back(e.number);
+
+    References refs = load_references(settings, requested, report.warnings);  // refuse before any work
+    std::error_code error;
+    fs::create_directories(settings.output, error);
+    if (!fs::is_directory(settings.output))
+        throw std::runtime_error(tr("ui.output_unwritable", {{"path", settings.output}}));
+
+    WorkFolder work;
+    std::map<int, ExerciseResult> units;
+    for (int number : unit_exercises(requested)) {
+        ExerciseResult& r = units[number];
+        r.exercise = find_exercise(number);
+        r.checks = UnitRun{settings, work, *r.exercise, {}}.run();
+        r.not_implemented = !r.checks.empty() && r.checks.front().outcome == Outcome::failed &&
+                            r.checks.front().id == std::string(r.exercise->id) + ".implemented";
+    }
+    for (auto& [number, r] : units) block_units(r, units);
+
+    // Which scenes to render: those with at least one image check not waiting for another exercise.
+    std::map<std::string, std::vector<std::pair<int, CheckResult>>> image_checks;
+    for (int number : requested) {
+        const Exercise& e = *find_exercise(number);
+        for (std::string_view scene : e.scenes) {
+            CheckResult check;
+            check.id = std::string(e.id) + ".image." + std::string(scene);
+            check.title = tr("ui.image_title", {{"scene", std::string(scene)}});
+            check.image = true;
+            check.blocked_by = image_blockers(*find_graded_scene(scene), number, units);
+            if (units.at(number).unit_checks_crashed()) {
+                check.outcome = Outcome::blocked, check.blocked_by = {number}, check.message = tr("ui.image_own_crash");
+            } else if (!check.blocked_by.empty()) {
+                check.outcome = Outcome::blocked, check.message = needs_text(check.blocked_by);
+            }
+            image_checks[std::string(scene)].push_back({number, check});
+        }
+    }
+    for (auto& [scene, checks] : image_checks) {
+        const bool wanted = std::any_of(checks.begin(), checks.end(),
+                                        [](const auto& c) { return c.second.outcome != Outcome::blocked; });
+        if (!wanted) {
+            remove_pictures(settings.output, scene);  // old pictures would show another state of the code
+            continue;
+        }
+        if (!settings.silent) std::fprintf(stderr, "%s\r", tr("ui.progress_render", {{"scene", scene}}).c_str());
+        const RenderResult rendered = render_in_child(settings, work, scene);
+        ScenePictures pictures;
+        if (rendered.ok) pictures = write_pictures(settings.output, scene, rendered.render.image, refs.images.at(scene));
+        for (auto& [number, check] : checks) {
+            if (check.outcome == Outcome::blocked) continue;
+            if (!rendered.ok) {
+                check.outcome = rendered.outcome, check.message = rendered.message;
+                check.hint = rendered.outcome == Outcome::timed_out ? "common.hint.timeout" : "common.hint.crash";
+                continue;
+            }
+            judge_image(check, rendered, pictures, *refs.manifest.find(scene));
+        }
+    }
+    if (!settings.silent) std::fprintf(stderr, "%60s\r", "");
+
+    for (int number : requested) {
+        ExerciseResult result = units.at(number);
+        for (const auto& [scene, checks] : image_checks)
+            for (const auto& [owner, check] : checks)
+                if (owner == number) result.checks.push_back(check);
+        report.exercises.push_back(std::move(result));
+    }
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+}
+
+}  // namespace rt::grader

@@ -1,0 +1,69 @@
+// The grading run: unit checks and image checks of the requested
+// exercises, each in a child process, and what came out of them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grader/exercises.h"
+#include "grader/process.h"
+
+namespace rt::grader {
+
+enum class Outcome {
+    passed,
+    failed,     // a wrong answer or a wrong picture
+    blocked,    // depends on an exercise that does not pass yet ("needs exercise N first")
+    crashed,    // the student code crashed or threw
+    timed_out,  // ... or ran too long
+    not_run,    // given up after repeated time-outs
+};
+std::string_view outcome_name(Outcome outcome);  // "passed", "failed", ... (for files and tests)
+
+struct CheckResult {
+    std::string id;       // "ex02.head_on" (a unit check) or "ex02.image.example1"
+    std::string title;    // in the current language
+    Outcome outcome = Outcome::not_run;
+    std::string hint;     // catalogue key of the hint, "" if none
+    std::string message;  // what was wrong, with the hint; empty if passed
+    std::vector<int> blocked_by;
+    bool image = false;
+    std::vector<std::string> pictures;  // for image checks: render, difference, strip
+};
+
+struct ExerciseResult {
+    const Exercise* exercise = nullptr;
+    std::vector<CheckResult> checks;  // the unit checks, then the image checks
+    bool not_implemented = false;     // the stub is still in place
+
+    int count(bool images, bool passed_only) const;
+    bool passed() const;
+    bool unit_checks_passed() const;
+    bool unit_checks_crashed() const;  // a crash or a time-out in the unit checks
+};
+
+struct GradingSettings {
+    std::vector<int> exercises;  // what to grade; empty = all
+    std::string program;         // this program (started again for the children)
+    std::string references;      // folder of the reference images
+    std::string output;          // folder for the pictures
+    ChildLimits limits;
+    std::uint64_t seed = 1;
+    bool silent = false;         // no progress messages on stderr
+};
+
+struct GradingReport {
+    std::vector<ExerciseResult> exercises;  // the requested ones, in the order of the sheets
+    std::vector<std::string> warnings;
+    std::string output;
+    double seconds = 0.0;
+    bool all_passed() const;
+};
+
+// Throws ReferenceError when the reference images are unusable and
+// std::runtime_error when the work cannot be done at all (no child starts,
+// the picture folder cannot be written).
+GradingReport grade(const GradingSettings& settings);
+
+}  // namespace rt::grader

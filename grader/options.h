@@ -1,0 +1,39 @@
+// The grader's command line.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grader/messages.h"
+
+namespace rt::grader {
+
+struct Options {
+    std::vector<int> exercises;  // empty = all code exercises
+    bool list = false;
+    bool help = false;
+    bool verbose = false;
+    bool regenerate = false;  // grader-reference only
+    std::string json, junit;  // report files, "" = none
+    std::string output = "grader-output";
+    std::string references;   // default: the course's grader/references
+    std::optional<Language> language;
+    double timeout_seconds = 5.0;
+    long long memory_mb = 2048;
+    std::uint64_t seed = 1;
+
+    // The internal child mode (--internal-child unit ex02 | render example1).
+    std::string child_kind, child_target, result, pixels;
+    std::vector<std::string> only;
+};
+
+// Throws std::invalid_argument with a message for the user (current language).
+// `teacher`: the reference build, which also knows --regenerate.
+Options parse_options(int argc, char** argv, bool teacher);
+
+// The language asked for with --lang, looked up before anything else is said.
+std::optional<Language> language_option(int argc, char** argv);
+
+}  // namespace rt::grader

@@ -1,0 +1,41 @@
+// Running student code in a child process: the only platform-specific code
+// of the grader (process.cpp: fork/exec/waitpid/setrlimit on Linux and
+// macOS, CreateProcess and a job object on Windows).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rt::grader {
+
+struct ChildLimits {
+    double timeout_seconds = 5.0;  // wall-clock time; then the child is killed
+    long long memory_mb = 2048;    // address space (POSIX) / committed memory (Windows); 0 = no limit
+};
+
+struct ChildOutcome {
+    enum class Kind {
+        exited,           // ended by itself: exit_code
+        crashed,          // killed by a signal / a Windows exception: crash_name
+        timed_out,        // ran longer than the time limit
+        failed_to_start,  // error says why
+    };
+    Kind kind = Kind::failed_to_start;
+    int exit_code = 0;
+    std::string crash_name;  // "SIGSEGV", "SIGABRT", ... or "STATUS_ACCESS_VIOLATION", ...
+    std::string error;
+    double seconds = 0.0;
+};
+
+// Runs `program` with `arguments`; its standard output and error go to the
+// file `log_path`, its standard input is empty.
+ChildOutcome run_child(const std::string& program, const std::vector<std::string>& arguments, const ChildLimits& limits,
+                       const std::string& log_path);
+
+// The path of the running program (to start it again as a child).
+std::string own_executable(const char* argv0);
+
+// A number that differs between processes running at the same time.
+long long process_id();
+
+}  // namespace rt::grader

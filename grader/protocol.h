@@ -1,0 +1,37 @@
+// How a child process tells the grader what happened: a text file of
+// records, one per line, fields separated by tabs. The child flushes every
+// record at once, so that after a crash the grader still knows which check
+// was running.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rt::grader {
+
+using Record = std::vector<std::string>;
+
+// Tabs, line breaks and backslashes inside a field are written as \t, \n, \\.
+std::string encode_record(const Record& fields);
+Record decode_record(std::string_view line);
+
+// The complete records of a file; a last line without its line break (the
+// child died while writing it) is left out. A missing file gives none.
+std::vector<Record> read_records(const std::string& path);
+
+class RecordWriter {
+public:
+    explicit RecordWriter(const std::string& path);  // throws std::runtime_error
+    ~RecordWriter();
+    RecordWriter(const RecordWriter&) = delete;
+    RecordWriter& operator=(const RecordWriter&) = delete;
+
+    void write(const Record& fields);  // written and flushed at once
+
+private:
+    std::FILE* file_;
+};
+
+}  // namespace rt::grader

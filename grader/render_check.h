@@ -1,0 +1,30 @@
+// Rendering a scene for an image check: the same pixels as rt::render, plus
+// what the grader wants to tell the student about them: pixels whose colour
+// is NaN or infinite, and how many pixels each kind of object covers.
+#pragma once
+
+#include <array>
+
+#include "core/image.h"
+#include "core/scene.h"
+#include "core/vec3.h"
+
+namespace rt::grader {
+
+enum ObjectKind { nothing = 0, spheres = 1, planes = 2, boxes = 3 };
+inline constexpr const char* object_kind_names[4] = {"none", "sphere", "plane", "box"};
+
+struct CheckedRender {
+    Image image;
+    long long nan_pixels = 0;       // drawn magenta, as rt::render does
+    long long infinite_pixels = 0;  // a channel is +-inf (no NaN)
+    int first_bad_row = -1, first_bad_column = -1;  // the first such pixel (row by row)
+    Vec3 first_bad_colour;
+    std::array<long long, 4> coverage{};  // pixels whose camera ray hits nothing / a sphere / ...
+};
+
+// Renders at the camera's resolution with `threads` threads (0 = one per core).
+// Exceptions from the objects' code are passed on.
+CheckedRender render_checked(const Scene& scene, int threads = 0);
+
+}  // namespace rt::grader

@@ -1,0 +1,29 @@
+// What the student reads: the table of exercises and the details of what
+// failed, on the terminal; and the same results as files for Gradescope
+// (results.json) and for CI (JUnit XML).
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "grader/grading.h"
+
+namespace rt::grader {
+
+struct PrintStyle {
+    bool colour = false;   // ANSI colours (only on a terminal, never with NO_COLOR)
+    bool verbose = false;  // every check, also those that passed
+};
+
+void print_report(std::FILE* out, const GradingReport& report, const PrintStyle& style);
+
+// Points: every exercise is worth 10, six for its unit checks and four for
+// its images, shared equally among them.
+double check_points(const ExerciseResult& exercise, const CheckResult& check);
+
+// Gradescope's autograder results.json. `error`, if not empty, is a problem
+// that stopped the grading (the file is written anyway, with score 0).
+void write_gradescope_json(const std::string& path, const GradingReport* report, const std::string& error);
+void write_junit_xml(const std::string& path, const GradingReport* report, const std::string& error);
+
+}  // namespace rt::grader

@@ -1,0 +1,83 @@
+// grader-reference --regenerate: the teacher's command that makes the
+// reference images. Everything is rendered first and written under
+// temporary names; only then are the images renamed into place and the
+// manifest written, so an interrupted run leaves the old images intact.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
+#include "core/scene_registry.h"
+#include "grader/exercises.h"
+#include "grader/messages.h"
+#include "grader/program.h"
+#include "grader/references.h"
+#include "grader/render_check.h"
+#include "grader/sha256.h"
+
+namespace fs = std::filesystem;
+
+namespace rt::grader {
+
+namespace {
+
+struct Pending {
+    std::string temporary, final;
+};
+
+void remove_all(const std::vector<Pending>& pending) {
+    for (const Pending& p : pending) {
+        std::error_code ignored;
+        fs::remove(p.temporary, ignored);
+    }
+}
+
+ManifestEntry render_one(const std::string& folder, const std::string& name, std::vector<Pending>& pending) {
+    const SceneInfo* info = find_scene(name);
+    if (info == nullptr) throw std::runtime_error("the scene " + name + " is not built into grader-reference");
+    Scene scene = info->make({});
+    scene.camera = scene.camera.with_resolution(grading_width, grading_height);
+    const CheckedRender render = render_checked(scene);
+    if (render.nan_pixels > 0 || render.infinite_pixels > 0)
+        throw std::runtime_error(tr("teacher.bad_colours", {{"scene", name}}));
+    const Pending files{reference_path(folder, name) + ".new", reference_path(folder, name)};
+    pending.push_back(files);
+    write_png(files.temporary, render.image);
+    return {name, grading_width, grading_height, sha256_file(files.temporary), scene_sha256(scene), render.coverage};
+}
+
+}  // namespace
+
+int regenerate_references(const std::string& folder) {
+    std::vector<Pending> pending;
+    Manifest manifest;
+    manifest.tolerance = tolerance_text();
+    try {
+        fs::create_directories(folder);
+        Manifest old;
+        try {
+            old = read_manifest(folder);
+        } catch (const ReferenceError&) {
+            // no usable manifest yet: every image counts as new
+        }
+        for (const GradedScene& scene : graded_scenes())
+            manifest.entries.push_back(render_one(folder, std::string(scene.name), pending));
+        for (const Pending& p : pending) fs::rename(p.temporary, p.final);
+        pending.clear();
+        write_manifest(folder, manifest);
+        for (const ManifestEntry& e : manifest.entries) {
+            const ManifestEntry* before = old.find(e.scene);
+            const char* key = before == nullptr ? "teacher.new" : before->png_sha256 == e.png_sha256 ? "teacher.same" : "teacher.changed";
+            std::printf("%s\n", tr(key, {{"path", reference_path(folder, e.scene)},
+                                         {"size", std::to_string(e.width) + " x " + std::to_string(e.height)}})
+                                    .c_str());
+        }
+        std::printf("%s\n", tr("teacher.done", {{"path", manifest_path(folder)}, {"tolerance", manifest.tolerance}}).c_str());
+        return 0;
+    } catch (const std::exception& e) {
+        remove_all(pending);
+        std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
+        return 1;
+    }
+}
+
+}  // namespace rt::grader
