@@ -399,13 +399,27 @@ References load_references(const GradingSettings& settings, const std::vector<in
     return refs;
 }
 
+// What an exercise waits for if it fails only because it waits (its unit
+// checks are blocked): the root causes, not the exercise in between.
+std::set<int> root_causes(int d, const std::map<int, ExerciseResult>& units) {
+    const ExerciseResult& r = units.at(d);
+    std::set<int> causes;
+    for (const CheckResult& c : r.checks) {
+        if (c.outcome == Outcome::passed) continue;
+        if (c.outcome != Outcome::blocked) return {d};
+        causes.insert(c.blocked_by.begin(), c.blocked_by.end());
+    }
+    return causes.empty() ? std::set<int>{d} : causes;
+}
+
 // The exercises (other than `self`) an image check of `scene` waits for.
 std::vector<int> image_blockers(const GradedScene& scene, int self, const std::map<int, ExerciseResult>& units) {
     std::set<int> blockers;
     for (int d : scene.needs)
-        if (d != self && !units.at(d).unit_checks_passed()) blockers.insert(d);
+        if (d != self && !units.at(d).unit_checks_passed()) blockers.merge(root_causes(d, units));
     for (int d : scene.runs)
         if (d != self && units.at(d).unit_checks_crashed()) blockers.insert(d);
+    blockers.erase(self);
     return {blockers.begin(), blockers.end()};
 }
 
@@ -414,8 +428,9 @@ void block_units(ExerciseResult& result, const std::map<int, ExerciseResult>& un
     for (int d : result.exercise->unit_needs)
         if (!units.at(d).unit_checks_passed()) failing.push_back(d);
     if (failing.empty()) return;
+    // A wrong answer, crash or time-out here may well come from the other exercise.
     for (CheckResult& c : result.checks)
-        if (c.outcome == Outcome::failed) {
+        if (c.outcome == Outcome::failed || c.outcome == Outcome::crashed || c.outcome == Outcome::timed_out) {
             c.outcome = Outcome::blocked, c.blocked_by = failing, c.hint.clear();
             c.message = needs_text(failing);
         }
@@ -480,6 +495,7 @@ GradingReport grade(const GradingSettings& settings) {
         for (auto& [number, check] : checks) {
             if (check.outcome == Outcome::blocked) continue;
             if (!rendered.ok) {
+                remove_pictures(settings.output, scene);
                 check.outcome = rendered.outcome, check.message = rendered.message;
                 check.hint = rendered.outcome == Outcome::timed_out ? "common.hint.timeout" : "common.hint.crash";
                 continue;

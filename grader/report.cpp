@@ -102,12 +102,13 @@ void print_details(std::FILE* out, const ExerciseResult& e, const PrintStyle& st
     int shown = 0, hidden = 0;
     for (const CheckResult& c : e.checks) {
         if (c.outcome == Outcome::passed && !style.verbose) continue;
-        if (shown >= shown_at_most && !style.verbose && c.outcome != Outcome::passed) {
+        // Every picture is shown: it says where the images are.
+        if (!c.image && shown >= shown_at_most && !style.verbose && c.outcome != Outcome::passed) {
             ++hidden;
             continue;
         }
         print_check(out, c, style);
-        if (c.outcome != Outcome::passed) ++shown;
+        if (!c.image && c.outcome != Outcome::passed) ++shown;
     }
     if (hidden > 0)
         std::fprintf(out, "  %s\n", tr("ui.more_failures", {{"count", std::to_string(hidden)},

@@ -1,1 +1,201 @@
-# placeholder
+# Self-tests of the grader. Labels:
+#   grader        all of them
+#   unit          the grader's own parts (SHA-256, catalogue, manifest, ...)
+#   reference     the reference code passes every exercise
+#   stubs         the pristine student/ stubs fail every code exercise
+#   mutants       typical wrong solutions fail at their exercise, with its hint
+#   alternatives  other correct solutions pass
+#   faults        crashing, looping, throwing, NaN code is reported per exercise
+#   cli           the command line and the reference-image checks
+#
+# A fixture folder (mutants/NAME/, alternatives/NAME/, faults/NAME/) holds the
+# one exercise file it changes; the grader built for it takes the other three
+# files from reference/ (rt_add_grader_fixture in grader/CMakeLists.txt).
+find_package(doctest REQUIRED)
+include(doctest)
+
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(references ${PROJECT_SOURCE_DIR}/grader/references)
+
+# ---- unit tests of the grader's parts ------------------------------------------------
+add_executable(grader_selftest
+  unit/main.cpp unit/test_sha256.cpp unit/test_messages.cpp unit/test_protocol.cpp unit/test_exercises.cpp
+  unit/test_image_compare.cpp unit/test_references.cpp unit/test_render_check.cpp)
+target_link_libraries(grader_selftest PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
+target_compile_definitions(grader_selftest PRIVATE
+  RT_GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grader" RT_GRADER_REFERENCE_DIR="${references}")
+doctest_discover_tests(grader_selftest TEST_PREFIX "grader unit: " PROPERTIES LABELS "grader;unit")
+
+# ---- whole grading runs -----------------------------------------------------------------
+# grader_run(NAME LABEL PROGRAM EXIT_CODE MODE [EXERCISE n] [HINT key] [OUTCOME o] [REGEX r] [ARGS ...])
+function(grader_run name label program exit_code mode)
+  cmake_parse_arguments(PARSE_ARGV 5 T "" "EXERCISE;HINT;OUTCOME;REGEX" "ARGS")
+  string(MAKE_C_IDENTIFIER "${name}" folder)
+  file(MAKE_DIRECTORY ${work}/${folder})
+  list(JOIN T_ARGS "|" joined)
+  add_test(NAME "grader ${label}: ${name}"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:${program}>" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
+      "-DMODE=${mode}" "-DEXERCISE=${T_EXERCISE}" "-DHINT=${T_HINT}" "-DOUTCOME=${T_OUTCOME}" "-DREGEX=${T_REGEX}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_grading.cmake
+    WORKING_DIRECTORY ${work}/${folder})
+  set_tests_properties("grader ${label}: ${name}" PROPERTIES LABELS "grader;${label}")
+endfunction()
+
+grader_run("every exercise passes" reference grader-reference 0 all_pass
+  REGEX "Sphere::intersect +13/13 +1/1 +passed")
+grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
+  REGEX "Alle hier geprüften Aufgaben sind bestanden")
+
+# The pristine stubs, exactly as a student gets them.
+add_library(grader_pristine_stubs OBJECT
+  ${PROJECT_SOURCE_DIR}/student/sphere.cpp ${PROJECT_SOURCE_DIR}/student/plane.cpp
+  ${PROJECT_SOURCE_DIR}/student/box.cpp ${PROJECT_SOURCE_DIR}/student/shading.cpp)
+target_link_libraries(grader_pristine_stubs PUBLIC rt_core)
+if(NOT MSVC)
+  target_compile_options(grader_pristine_stubs PRIVATE -Wno-unused-parameter)
+endif()
+add_executable(grader-stubs)
+target_link_libraries(grader-stubs PRIVATE grader_pristine_stubs)
+rt_grader_link(grader-stubs)
+set_target_properties(grader-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
+grader_run("every code exercise fails: not implemented yet" stubs grader-stubs 1 stubs
+  REGEX "2 Sphere::intersect +[0-9]+/13 +0/1 +not implemented yet")
+
+# ---- fixtures -----------------------------------------------------------------------------
+# grader_fixture(KIND NAME FILE ...): KIND mutant (fails at EXERCISE with HINT),
+# alternative (passes) or fault (fails at EXERCISE with OUTCOME/HINT).
+function(grader_fixture kind name file)
+  set(program grader-${kind}-${name})
+  rt_add_grader_fixture(${program} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}s/${name}/${file})
+  if(kind STREQUAL "alternative")
+    grader_run(${name} alternatives ${program} 0 all_pass ${ARGN})
+  else()
+    grader_run(${name} ${kind}s ${program} 1 wrong ${ARGN})
+  endif()
+endfunction()
+
+grader_fixture(mutant ex02_far_root sphere.cpp EXERCISE 2 HINT ex02.hint.far_root)
+grader_fixture(mutant ex02_negative_t sphere.cpp EXERCISE 2 HINT ex02.hint.not_positive)
+grader_fixture(mutant ex02_epsilon_no_enter_test sphere.cpp EXERCISE 2 HINT ex02.hint.inside)
+grader_fixture(mutant ex02_self_hit sphere.cpp EXERCISE 2 HINT ex02.hint.self_hit)
+grader_fixture(mutant ex02_forgot_a sphere.cpp EXERCISE 2 HINT ex02.hint.forgot_a)
+grader_fixture(mutant ex02_discriminant_without_4 sphere.cpp EXERCISE 2 HINT ex02.hint.discriminant)
+grader_fixture(mutant ex02_discriminant_flipped sphere.cpp EXERCISE 2 HINT ex02.hint.missed)
+grader_fixture(mutant ex04_not_normalised sphere.cpp EXERCISE 4 HINT ex04.hint.not_normalised)
+grader_fixture(mutant ex04_inward sphere.cpp EXERCISE 4 HINT ex04.hint.inward)
+grader_fixture(mutant ex04_forgot_centre sphere.cpp EXERCISE 4 HINT ex04.hint.forgot_centre)
+grader_fixture(mutant ex05_missing_max shading.cpp EXERCISE 5 HINT ex05.hint.missing_max)
+grader_fixture(mutant ex05_absolute_value shading.cpp EXERCISE 5 HINT ex05.hint.absolute_value)
+grader_fixture(mutant ex05_wrong_sign shading.cpp EXERCISE 5 HINT ex05.hint.wrong_sign)
+grader_fixture(mutant ex07_no_side_test plane.cpp EXERCISE 7 HINT ex07.hint.wrong_side)
+grader_fixture(mutant ex07_negative_s plane.cpp EXERCISE 7 HINT ex07.hint.not_positive)
+grader_fixture(mutant ex07_sign_error plane.cpp EXERCISE 7 HINT ex07.hint.missed)
+grader_fixture(mutant ex07_zero_for_miss plane.cpp EXERCISE 7 HINT ex07.hint.zero_for_miss)
+grader_fixture(mutant ex07_normalised_n_only plane.cpp EXERCISE 7 HINT ex07.hint.normalised_n_only)
+grader_fixture(mutant ex08_exact_comparison box.cpp EXERCISE 8 HINT ex08.hint.exact_comparison)
+grader_fixture(mutant ex08_not_scaled box.cpp EXERCISE 8 HINT ex08.hint.not_scaled)
+grader_fixture(mutant ex08_inward box.cpp EXERCISE 8 HINT ex08.hint.inward)
+grader_fixture(mutant ex09_sign shading.cpp EXERCISE 9 HINT ex09.hint.sign)
+grader_fixture(mutant ex09_factor_two shading.cpp EXERCISE 9 HINT ex09.hint.factor_two)
+grader_fixture(mutant ex09_swapped shading.cpp EXERCISE 9 HINT ex09.hint.swapped)
+grader_fixture(mutant ex10_depth_decreased shading.cpp EXERCISE 10 HINT ex10.hint.depth_decreased)
+grader_fixture(mutant ex10_miss_not_black shading.cpp EXERCISE 10 HINT ex10.hint.miss_not_black)
+grader_fixture(mutant ex10_traces_c shading.cpp EXERCISE 10 HINT ex10.hint.used_c)
+grader_fixture(mutant ex10_depth_reset shading.cpp EXERCISE 10 HINT ex10.hint.crash OUTCOME crashed)
+
+grader_fixture(alternative ex02_half_b sphere.cpp)
+grader_fixture(alternative ex02_geometric sphere.cpp)
+grader_fixture(alternative ex02_stable_quadratic sphere.cpp)
+grader_fixture(alternative ex04_divide_by_r sphere.cpp)
+grader_fixture(alternative ex04_inverse_length sphere.cpp)
+grader_fixture(alternative ex05_ternary shading.cpp)
+grader_fixture(alternative ex05_normalised_cosine shading.cpp)
+grader_fixture(alternative ex07_distance_first plane.cpp)
+grader_fixture(alternative ex07_unit_normal plane.cpp)
+grader_fixture(alternative ex08_nearest_face box.cpp)
+grader_fixture(alternative ex08_relative_epsilon box.cpp)
+grader_fixture(alternative ex09_projection shading.cpp)
+grader_fixture(alternative ex09_reversed_sum shading.cpp)
+grader_fixture(alternative ex10_isinf_test shading.cpp)
+grader_fixture(alternative ex10_inline_projection shading.cpp)
+
+grader_fixture(fault segfault box.cpp EXERCISE 8 OUTCOME crashed
+  REGEX "Box::get_normal .*CRASHED.*SIGSEGV")
+grader_fixture(fault endless_loop plane.cpp EXERCISE 7 OUTCOME timed_out ARGS --timeout 1
+  REGEX "Plane::intersect .*TIMED OUT.*stopped after 1 s")
+grader_fixture(fault throws shading.cpp EXERCISE 5 OUTCOME crashed
+  REGEX "diffuse_shader .*CRASHED.*diffuse_shader: not finished yet")
+grader_fixture(fault nan_colour shading.cpp EXERCISE 10 HINT common.hint.bad_colour
+  REGEX "pixels have a NaN colour")
+grader_fixture(fault infinite_colour shading.cpp EXERCISE 10 HINT common.hint.bad_colour
+  REGEX "pixels have an infinite colour")
+
+# ---- the command line -------------------------------------------------------------------
+set(expect ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+file(MAKE_DIRECTORY ${work}/cli)
+# grader_cli(NAME PROGRAM EXIT_CODE REGEX [CREATES file] ARGS ...)
+function(grader_cli name program exit_code regex)
+  cmake_parse_arguments(PARSE_ARGV 4 T "" "CREATES" "ARGS")
+  list(JOIN T_ARGS "|" joined)
+  add_test(NAME "grader cli: ${name}"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:${program}>" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
+      "-DREGEX=${regex}" "-DCREATES=${T_CREATES}" -P ${expect}
+    WORKING_DIRECTORY ${work}/cli)
+  set_tests_properties("grader cli: ${name}" PROPERTIES LABELS "grader;cli")
+endfunction()
+
+grader_cli("help" grader 0 "usage: grader \\[EXERCISE" ARGS --help)
+grader_cli("help in German" grader 0 "Aufruf: grader" ARGS --help --lang de)
+grader_cli("teacher help" grader-reference 0 "--regenerate" ARGS --help)
+grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*Exercises 1, 3, 6 are theory" ARGS --list)
+grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +13/13 +1/1 +passed\n\n" ARGS ex02)
+grader_cli("several exercises" grader-reference 0
+  "\n +2 Sphere::intersect[^\n]*\n +5 diffuse_shader[^\n]*\n +7 Plane::intersect[^\n]*passed\n\n" ARGS 2 5 7)
+grader_cli("theory exercise" grader 2 "exercise 3 is a theory exercise" ARGS 3)
+grader_cli("unknown exercise" grader 2 "'12' is not an exercise" ARGS 12)
+grader_cli("unknown option" grader 2 "unknown option '--colour'" ARGS --colour)
+grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
+grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)
+grader_cli("bad language" grader 2 "--lang expects en or de" ARGS --lang fr)
+grader_cli("regenerate is for teachers" grader 2 "unknown option '--regenerate'" ARGS --regenerate)
+grader_cli("German messages" grader-stubs 1 "Aufgabe 2: Sphere::intersect.*noch nicht programmiert" ARGS 2 --lang de)
+grader_cli("JUnit XML" grader-stubs 1 "not implemented yet" CREATES junit.xml ARGS 4 --junit junit.xml)
+grader_cli("a dependency that fails" grader-stubs 1 "picture example2: waiting\n +needs exercises 2 and 5 first"
+  ARGS 4 --verbose)
+add_test(NAME "grader cli: German from LANG"
+  COMMAND ${CMAKE_COMMAND} -E env LANG=de_CH.UTF-8 LC_ALL= LC_MESSAGES= NO_COLOR=1
+    ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:grader-stubs>" "-DARGS=5" "-DEXIT_CODE=1"
+    "-DREGEX=Aufgabe 5: diffuse_shader" -P ${expect}
+  WORKING_DIRECTORY ${work}/cli)
+set_tests_properties("grader cli: German from LANG" PROPERTIES LABELS "grader;cli")
+
+# ---- the reference images ---------------------------------------------------------------
+add_executable(grader-damage-references damage_references.cpp)
+target_link_libraries(grader-damage-references PRIVATE rt_core)
+# grader_damaged(MODE EXIT_CODE REGEX)
+function(grader_damaged mode exit_code regex)
+  file(MAKE_DIRECTORY ${work}/damaged-${mode})
+  add_test(NAME "grader cli: references ${mode}"
+    COMMAND ${CMAKE_COMMAND} "-DDAMAGE=$<TARGET_FILE:grader-damage-references>" "-DSOURCE=${references}"
+      "-DTARGET=${work}/damaged-${mode}/references" "-DMODE=${mode}" "-DPROGRAM=$<TARGET_FILE:grader-reference>"
+      "-DARGS=2" "-DEXIT_CODE=${exit_code}" "-DREGEX=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_damaged.cmake
+    WORKING_DIRECTORY ${work}/damaged-${mode})
+  set_tests_properties("grader cli: references ${mode}" PROPERTIES LABELS "grader;cli")
+endfunction()
+grader_damaged(missing 2 "reference image [^\n]*example1.png is missing.*grader-reference --regenerate")
+grader_damaged(truncated 2 "example1.png'?: .*damaged or truncated")
+grader_damaged(garbage 2 "example1.png'?: the data are not a PNG image")
+grader_damaged(wrong_size 2 "example1.png has 64 x 48 pixels; the grader compares pictures of 320 x 240")
+grader_damaged(grey 2 "not an 8-bit RGB PNG without alpha \\(grey\\)")
+grader_damaged(tampered 2 "example1.png is not the file listed in manifest.txt")
+grader_damaged(no_manifest 2 "manifest.txt is missing")
+grader_damaged(bad_manifest 2 "manifest.txt, line [0-9]+: the grader does not understand")
+grader_damaged(definition 0 "warning: the scene example1 has changed")
+grader_damaged(tolerance 0 "warning: the reference images were made for the tolerance 'levels=99 pixels=99'")
+
+file(MAKE_DIRECTORY ${work}/regenerate)
+add_test(NAME "grader reference: regenerate the reference images"
+  COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:grader-reference>" "-DTARGET=${work}/regenerate/references"
+    "-DCOMMITTED=${references}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_regenerate.cmake
+  WORKING_DIRECTORY ${work}/regenerate)
+set_tests_properties("grader reference: regenerate the reference images" PROPERTIES LABELS "grader;reference")

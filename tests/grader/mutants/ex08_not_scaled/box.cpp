@@ -1,0 +1,22 @@
+// Mutant of exercise 8: takes the largest coordinate of p - centre without
+// dividing by the edge lengths: wrong faces on boxes that are not cubes.
+#include <algorithm>
+#include <cmath>
+
+#include "core/box.h"
+
+namespace rt {
+
+#include "tests/grader/given_box_intersect.inc"
+
+Vec3 Box::get_normal(const Vec3& p) const {
+    const Vec3 q = p - 0.5 * (lower + upper);
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+        if (std::fabs(q[i]) > std::fabs(q[k])) k = i;
+    Vec3 normal{0.0, 0.0, 0.0};
+    normal[k] = q[k] > 0.0 ? 1.0 : -1.0;
+    return normal;
+}
+
+}  // namespace rt
