@@ -7,13 +7,19 @@
 
 namespace rt::grader {
 
-// How the tolerance was chosen (320 x 240 pixels; tests/grader/ has the
-// solutions, bench/grader_tolerance.sh measures them again):
-//   correct alternative solutions differ from the reference on at most a few
-//   pixels (rounding at silhouettes and at chessboard edges seen in mirrors);
-//   the wrong solutions that the unit checks cannot see in an image differ
-//   on hundreds. The numbers are in grader/references/README.md.
-const ImageTolerance image_tolerance{2, 40};
+// How the tolerance was chosen (bench/grader_tolerance.sh measures it again;
+// the numbers are in grader/references/README.md), at 320 x 240 pixels:
+//  - 15 correct alternative solutions (half-b and stable quadratics, the
+//    geometric sphere test, other box normals, reflection formulas in another
+//    order, ...) differ from the reference on 0 pixels in all six scenes.
+//  - Builds may differ by rounding: another libm's exp() in the exposure, or a
+//    more robust sphere formula, moves a channel across a floor() boundary,
+//    which is a difference of 1 level. So 1 level is never counted.
+//  - A few pixels beyond that are allowed for silhouettes and chessboard edges
+//    that another correct formula may round to the other side.
+//  - The wrong solutions that change a picture at all change at least 125
+//    pixels by more than 1 level (Box::get_normal with ==, seen in main).
+const ImageTolerance image_tolerance{1, 20};
 
 namespace {
 

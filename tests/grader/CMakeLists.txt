@@ -20,7 +20,7 @@ set(references ${PROJECT_SOURCE_DIR}/grader/references)
 # ---- unit tests of the grader's parts ------------------------------------------------
 add_executable(grader_selftest
   unit/main.cpp unit/test_sha256.cpp unit/test_messages.cpp unit/test_protocol.cpp unit/test_exercises.cpp
-  unit/test_image_compare.cpp unit/test_references.cpp unit/test_render_check.cpp)
+  unit/test_image_compare.cpp unit/test_references.cpp unit/test_render_check.cpp unit/test_report_files.cpp)
 target_link_libraries(grader_selftest PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
 target_compile_definitions(grader_selftest PRIVATE
   RT_GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grader" RT_GRADER_REFERENCE_DIR="${references}")
@@ -199,3 +199,7 @@ add_test(NAME "grader reference: regenerate the reference images"
     "-DCOMMITTED=${references}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_regenerate.cmake
   WORKING_DIRECTORY ${work}/regenerate)
 set_tests_properties("grader reference: regenerate the reference images" PROPERTIES LABELS "grader;reference")
+
+# The measuring tool of bench/grader_tolerance.sh (not a test).
+add_executable(grader-image-diff image_diff.cpp)
+target_link_libraries(grader-image-diff PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
