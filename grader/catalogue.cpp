@@ -349,7 +349,6 @@ const std::vector<CatalogueEntry>& catalogue() {
         {"ui.image_title", "picture {scene}", "Bild {scene}"},
         {"ui.image_own_crash", "not rendered: first fix the crash in the checks above",
          "nicht gerendert: behebe zuerst den Absturz in den Prüfungen oben"},
-        {"ui.progress_render", "rendering {scene} ...", "rendere {scene} ..."},
         {"ui.output_unwritable", "cannot write the pictures into the folder '{path}'", "kann die Bilder nicht in den Ordner «{path}» schreiben"},
         {"ui.verdict.passed", "passed", "bestanden"},
         {"ui.verdict.not_implemented", "not implemented yet", "noch nicht programmiert"},

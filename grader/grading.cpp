@@ -1,12 +1,17 @@
 #include "grader/grading.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "core/scene_registry.h"
 #include "grader/child.h"
@@ -95,10 +100,9 @@ std::string with_hint(const std::string& details, std::string_view hint) {
 }
 
 // The hint for a crash or a time-out in an exercise: its own, if it has one.
-std::string_view trouble_hint(std::string_view exercise_id, std::string_view kind) {
-    static std::set<std::string> keys;  // owns the strings the views point into
+std::string trouble_hint(std::string_view exercise_id, std::string_view kind) {
     const std::string own = std::string(exercise_id) + ".hint." + std::string(kind);
-    if (has_message(own)) return *keys.insert(own).first;
+    if (has_message(own)) return own;
     return kind == "crash" ? "common.hint.crash" : "common.hint.timeout";
 }
 
@@ -175,10 +179,10 @@ struct UnitRun {
         if (running.empty()) running = names.front();
         CheckResult& culprit = result(running);
         if (timed_out) {
-            culprit.outcome = Outcome::timed_out, culprit.hint = std::string(trouble_hint(exercise.id, "timeout"));
+            culprit.outcome = Outcome::timed_out, culprit.hint = trouble_hint(exercise.id, "timeout");
             culprit.message = tr("ui.timed_out", {{"seconds", seconds_text(settings.limits.timeout_seconds)}});
         } else if (outcome.kind == ChildOutcome::Kind::crashed) {
-            culprit.outcome = Outcome::crashed, culprit.hint = std::string(trouble_hint(exercise.id, "crash"));
+            culprit.outcome = Outcome::crashed, culprit.hint = trouble_hint(exercise.id, "crash");
             culprit.message = crash_text(outcome);
         } else {
             culprit.outcome = Outcome::crashed, culprit.hint = "common.hint.exit";
@@ -188,8 +192,8 @@ struct UnitRun {
         return false;
     }
 
-    std::vector<CheckResult> run() {
-        const std::vector<std::string> names = list_checks(std::string(exercise.id));
+    // `names`: the checks of the exercise (list_checks; not thread-safe, so the caller lists them).
+    std::vector<CheckResult> run(const std::vector<std::string>& names) {
         std::vector<std::string> remaining = names;
         int timeouts = 0;
         for (int attempt = 0; !remaining.empty(); ++attempt) {
@@ -436,35 +440,55 @@ void block_units(ExerciseResult& result, const std::map<int, ExerciseResult>& un
         }
 }
 
-}  // namespace
 
-GradingReport grade(const GradingSettings& settings) {
-    const auto start = std::chrono::steady_clock::now();
-    GradingReport report;
-    report.output = settings.output;
-    std::vector<int> requested = settings.exercises;
-    if (requested.empty())
-        for (const Exercise& e : exercises()) requested.push_back(e.number);
+// Runs the tasks on a few threads (each task mostly waits for its child
+// process); the first exception is passed on.
+void run_parallel(const std::vector<std::function<void()>>& tasks) {
+    const int workers = std::clamp(int(std::thread::hardware_concurrency()), 2, 8);
+    std::atomic<std::size_t> next{0};
+    std::mutex mutex;
+    std::exception_ptr failure;
+    auto work = [&] {
+        for (std::size_t k = next++; k < tasks.size(); k = next++) {
+            try {
+                tasks[k]();
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(mutex);
+                if (!failure) failure = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int k = 1; k < workers; ++k) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
+}
 
-    References refs = load_references(settings, requested, report.warnings);  // refuse before any work
-    std::error_code error;
-    fs::create_directories(settings.output, error);
-    if (!fs::is_directory(settings.output))
-        throw std::runtime_error(tr("ui.output_unwritable", {{"path", settings.output}}));
-
-    WorkFolder work;
-    std::map<int, ExerciseResult> units;
+std::map<int, ExerciseResult> run_unit_checks(const GradingSettings& settings, const WorkFolder& work,
+                                              const std::vector<int>& requested) {
+    std::map<int, ExerciseResult> units;  // its elements stay where they are: the tasks fill them in
+    std::vector<std::function<void()>> tasks;
     for (int number : unit_exercises(requested)) {
         ExerciseResult& r = units[number];
         r.exercise = find_exercise(number);
-        r.checks = UnitRun{settings, work, *r.exercise, {}}.run();
-        r.not_implemented = !r.checks.empty() && r.checks.front().outcome == Outcome::failed &&
-                            r.checks.front().id == std::string(r.exercise->id) + ".implemented";
+        std::vector<std::string> names = list_checks(std::string(r.exercise->id));
+        tasks.push_back([&settings, &work, &r, names] {
+            r.checks = UnitRun{settings, work, *r.exercise, {}}.run(names);
+            r.not_implemented = !r.checks.empty() && r.checks.front().outcome == Outcome::failed &&
+                                r.checks.front().id == std::string(r.exercise->id) + ".implemented";
+        });
     }
+    run_parallel(tasks);
     for (auto& [number, r] : units) block_units(r, units);
+    return units;
+}
 
-    // Which scenes to render: those with at least one image check not waiting for another exercise.
-    std::map<std::string, std::vector<std::pair<int, CheckResult>>> image_checks;
+// The image checks, scene by scene, each with the exercise it belongs to.
+using ImageChecks = std::map<std::string, std::vector<std::pair<int, CheckResult>>>;
+
+ImageChecks plan_image_checks(const std::vector<int>& requested, const std::map<int, ExerciseResult>& units) {
+    ImageChecks plan;
     for (int number : requested) {
         const Exercise& e = *find_exercise(number);
         for (std::string_view scene : e.scenes) {
@@ -478,36 +502,68 @@ GradingReport grade(const GradingSettings& settings) {
             } else if (!check.blocked_by.empty()) {
                 check.outcome = Outcome::blocked, check.message = needs_text(check.blocked_by);
             }
-            image_checks[std::string(scene)].push_back({number, check});
+            plan[std::string(scene)].push_back({number, check});
         }
     }
-    for (auto& [scene, checks] : image_checks) {
-        const bool wanted = std::any_of(checks.begin(), checks.end(),
-                                        [](const auto& c) { return c.second.outcome != Outcome::blocked; });
-        if (!wanted) {
-            remove_pictures(settings.output, scene);  // old pictures would show another state of the code
-            continue;
-        }
-        if (!settings.silent) std::fprintf(stderr, "%s\r", tr("ui.progress_render", {{"scene", scene}}).c_str());
-        const RenderResult rendered = render_in_child(settings, work, scene);
-        ScenePictures pictures;
-        if (rendered.ok) pictures = write_pictures(settings.output, scene, rendered.render.image, refs.images.at(scene));
-        for (auto& [number, check] : checks) {
-            if (check.outcome == Outcome::blocked) continue;
-            if (!rendered.ok) {
-                remove_pictures(settings.output, scene);
-                check.outcome = rendered.outcome, check.message = rendered.message;
-                check.hint = rendered.outcome == Outcome::timed_out ? "common.hint.timeout" : "common.hint.crash";
-                continue;
-            }
+    return plan;
+}
+
+// Renders the scene (unless every check of it waits), writes its pictures
+// and judges its checks.
+void run_scene(const GradingSettings& settings, const WorkFolder& work, const References& refs, const std::string& scene,
+               std::vector<std::pair<int, CheckResult>>& checks) {
+    const bool wanted =
+        std::any_of(checks.begin(), checks.end(), [](const auto& c) { return c.second.outcome != Outcome::blocked; });
+    if (!wanted) {
+        remove_pictures(settings.output, scene);  // old pictures would show another state of the code
+        return;
+    }
+    const RenderResult rendered = render_in_child(settings, work, scene);
+    ScenePictures pictures;
+    if (rendered.ok) pictures = write_pictures(settings.output, scene, rendered.render.image, refs.images.at(scene));
+    else remove_pictures(settings.output, scene);
+    for (auto& [number, check] : checks) {
+        if (check.outcome == Outcome::blocked) continue;
+        if (rendered.ok) {
             judge_image(check, rendered, pictures, *refs.manifest.find(scene));
+        } else {
+            check.outcome = rendered.outcome, check.message = rendered.message;
+            check.hint = rendered.outcome == Outcome::timed_out ? "common.hint.timeout" : "common.hint.crash";
         }
     }
-    if (!settings.silent) std::fprintf(stderr, "%60s\r", "");
+}
+
+}  // namespace
+
+GradingReport grade(const GradingSettings& settings) {
+    const auto start = std::chrono::steady_clock::now();
+    GradingReport report;
+    report.output = settings.output;
+    std::vector<int> requested = settings.exercises;
+    if (requested.empty())
+        for (const Exercise& e : exercises()) requested.push_back(e.number);
+
+    const References refs = load_references(settings, requested, report.warnings);  // refuse before any work
+    std::error_code error;
+    fs::create_directories(settings.output, error);
+    if (!fs::is_directory(settings.output))
+        throw std::runtime_error(tr("ui.output_unwritable", {{"path", settings.output}}));
+
+    const WorkFolder work;
+    const std::map<int, ExerciseResult> units = run_unit_checks(settings, work, requested);
+    ImageChecks images = plan_image_checks(requested, units);
+    std::vector<std::function<void()>> tasks;
+    for (auto& [scene, checks] : images) {
+        auto task = [&, &scene = scene, &checks = checks] { run_scene(settings, work, refs, scene, checks); };
+        // The scene with the 100 boxes and the mirrors takes longest: start it first.
+        if (scene == "example5") tasks.insert(tasks.begin(), task);
+        else tasks.push_back(task);
+    }
+    run_parallel(tasks);
 
     for (int number : requested) {
         ExerciseResult result = units.at(number);
-        for (const auto& [scene, checks] : image_checks)
+        for (const auto& [scene, checks] : images)
             for (const auto& [owner, check] : checks)
                 if (owner == number) result.checks.push_back(check);
         report.exercises.push_back(std::move(result));

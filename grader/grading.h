@@ -50,7 +50,6 @@ struct GradingSettings {
     std::string output;          // folder for the pictures
     ChildLimits limits;
     std::uint64_t seed = 1;
-    bool silent = false;         // no progress messages on stderr
 };
 
 struct GradingReport {

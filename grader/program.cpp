@@ -61,7 +61,6 @@ int grade_and_report(const Options& o, const char* argv0) {
     settings.output = o.output;
     settings.limits = {o.timeout_seconds, o.memory_mb};
     settings.seed = o.seed;
-    settings.silent = !cli::is_terminal(stderr);
     GradingReport report;
     try {
         report = grade(settings);
