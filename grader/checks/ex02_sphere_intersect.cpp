@@ -114,6 +114,9 @@ RandomRay random_hit(Random& rng) {
 
 TEST_SUITE("ex02") {
     TEST_CASE("ex02.implemented") {
+        // The stub says "no hit" to everything; any other answer, right or
+        // wrong, shows that there is code. (Code that never finds a hit looks
+        // like the stub: the hint mentions that case.)
         for (const Vec3& w : {Vec3{1, 0, 0}, Vec3{1, 0.05, 0.1}, Vec3{2, 0, 0}})
             if (tutorial_sphere.intersect(camera, w) != inf) return;
         fail_check("ex02.hint.not_implemented",

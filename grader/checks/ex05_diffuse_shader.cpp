@@ -39,7 +39,8 @@ const Vec3 up{0, 0, 1};
 
 TEST_SUITE("ex05") {
     TEST_CASE("ex05.implemented") {
-        for (const Vec3& l : {Vec3{0, 0, 1}, Vec3{0.6, 0, 0.8}, Vec3{0, 0.8, 0.6}})
+        // The stub gives 0 for every light; light from behind shows a wrong sign too.
+        for (const Vec3& l : {Vec3{0, 0, 1}, Vec3{0.6, 0, 0.8}, Vec3{0, 0.8, 0.6}, Vec3{0, 0, -1}})
             if (diffuse_shader(l, up) != 0.0) return;
         fail_check("ex05.hint.not_implemented",
                    tr("common.stub_answer", {{"function", "diffuse_shader"}, {"value", "0"}}));

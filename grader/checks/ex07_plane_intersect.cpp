@@ -74,8 +74,11 @@ RandomRay random_hit(Random& rng) {
 
 TEST_SUITE("ex07") {
     TEST_CASE("ex07.implemented") {
+        // The stub says "no hit" to everything; a ray below the plane running
+        // away from it shows a lost minus sign too.
         for (const Vec3& w : {Vec3{0, 0, -1}, Vec3{1, 0, -2}, Vec3{0, 1, -1}})
             if (floor_plane.intersect({0, 0, 2}, w) != inf) return;
+        if (floor_plane.intersect({0, 0, -5}, {0, 0, -1}) != inf) return;
         fail_check("ex07.hint.not_implemented",
                    tr("common.stub_answer", {{"function", "Plane::intersect"}, {"value", "rt::inf"}}));
     }
