@@ -81,12 +81,17 @@ std::string indented(const std::string& text, const std::string& indent) {
     return result;
 }
 
-void print_check(std::FILE* out, const CheckResult& c, const PrintStyle& style) {
+// `previous`: the message printed just before; the same one again (a crash
+// that ends every check, a dependency) is not repeated.
+void print_check(std::FILE* out, const CheckResult& c, const PrintStyle& style, const std::string& previous) {
     const bool ok = c.outcome == Outcome::passed;
     const Tone tone = ok ? Tone::good : c.outcome == Outcome::blocked ? Tone::waiting : Tone::bad;
-    const std::string status = tr(std::string("ui.outcome.") + std::string(outcome_name(c.outcome)));
-    std::fprintf(out, "  - %s: %s\n", c.title.c_str(), painted(status, tone, style.colour).c_str());
-    if (!c.message.empty() && (!ok || style.verbose)) std::fprintf(out, "%s\n", indented(c.message, "      ").c_str());
+    std::string status = painted(tr(std::string("ui.outcome.") + std::string(outcome_name(c.outcome))), tone, style.colour);
+    const bool repeated = !ok && !c.message.empty() && c.message == previous;
+    if (repeated) status.append(" ").append(tr("ui.as_above"));
+    std::fprintf(out, "  - %s: %s\n", c.title.c_str(), status.c_str());
+    if (!c.message.empty() && !repeated && (!ok || style.verbose))
+        std::fprintf(out, "%s\n", indented(c.message, "      ").c_str());
 }
 
 void print_details(std::FILE* out, const ExerciseResult& e, const PrintStyle& style) {
@@ -96,10 +101,11 @@ void print_details(std::FILE* out, const ExerciseResult& e, const PrintStyle& st
                                                             {"file", std::string(e.exercise->file)}})
                                     .c_str());
     if (e.not_implemented && !style.verbose) {
-        print_check(out, e.checks.front(), style);
+        print_check(out, e.checks.front(), style, "");
         return;
     }
     int shown = 0, hidden = 0;
+    std::string previous;
     for (const CheckResult& c : e.checks) {
         if (c.outcome == Outcome::passed && !style.verbose) continue;
         // Every picture is shown: it says where the images are.
@@ -107,7 +113,8 @@ void print_details(std::FILE* out, const ExerciseResult& e, const PrintStyle& st
             ++hidden;
             continue;
         }
-        print_check(out, c, style);
+        print_check(out, c, style, previous);
+        previous = c.message;
         if (!c.image && c.outcome != Outcome::passed) ++shown;
     }
     if (hidden > 0)
