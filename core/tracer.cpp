@@ -16,9 +16,41 @@ Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w) {
 
 bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const SceneObject& self) {
     // The ray light + t*(p - light) reaches p at t = 1. The light gets
-    // through if the first object it meets is `self`, at t = 1 up to rounding.
+    // through if p's surface faces the light and no object lies in between.
+    //
+    // "In between" needs a tolerance, because p and every t are rounded. The
+    // tutorial's absolute one, t + 1e-10 > 1, gives false shadows once the
+    // scene is large or far from the origin (a far light, a huge ground
+    // sphere, a translated plane). Here a hit blocks the light only if it
+    // lies in front of p's tangent plane by more than the rounding error of
+    // the coordinates involved: (1 - t) n·(light - p) is that height. The
+    // bound, 64 units of roundoff of the largest coordinate of the light, of
+    // p and of the objects, is what pbrt-v4 and Ray Tracing Gems (ch. 6) use
+    // to offset secondary rays; the stress tests (tests/numerics) check it.
+    // p must lie on `self` up to that error (the reference shader puts it back
+    // onto the surface first).
+    const Vec3 n = self.get_normal(p);
+    const double facing = dot(n, light - p);  // > 0: the light is on the outer side of the surface at p
+    if (!(facing > 0.0)) return false;        // (also when n is NaN or zero)
     const Obstacle first = nearest_obstacle(scene, light, p - light);
-    return first.object == &self && first.t + 1e-10 > 1.0;
+    if (!first) return true;
+
+    auto largest = [](double a, double b) { return a > b ? a : b; };
+    auto magnitude = [&](const Vec3& x) { return largest(std::fabs(x.x), largest(std::fabs(x.y), std::fabs(x.z))); };
+    auto object_magnitude = [&](const SceneObject& object) {
+        return std::visit(
+            [&](const auto& s) -> double {
+                using Shape = std::decay_t<decltype(s)>;
+                if constexpr (std::is_same_v<Shape, Sphere>) return magnitude(s.m) + s.r;
+                else if constexpr (std::is_same_v<Shape, Plane>) return std::fabs(s.d) / norm(s.n);
+                else return largest(magnitude(s.lower), magnitude(s.upper));
+            },
+            object.shape());
+    };
+    const double size = largest(largest(magnitude(light), magnitude(p)),
+                                largest(object_magnitude(self), object_magnitude(*first.object)));
+    const double bound = 64.0 * (std::numeric_limits<double>::epsilon() / 2.0) * size;
+    return !((1.0 - first.t) * facing > bound);
 }
 
 }  // namespace rt

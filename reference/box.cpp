@@ -1,4 +1,5 @@
-// Reference solution of exercise 8: the box (its intersect is given).
+// Reference solution of exercise 8: the box, with its (given) slab test made
+// safe for every input.
 #include <algorithm>
 #include <cmath>
 
@@ -11,17 +12,24 @@ namespace rt {
 // where it crosses x = lower.x and x = upper.x, and likewise for y and z.
 // It is inside the box where it is inside all three slabs: from the largest
 // entry value tmin to the smallest exit value tmax.
+//
+// Every kind of input gets one consistent answer: w_i = +0 and w_i = -0 are
+// the same (the ray runs parallel to the slab), a ray lying in a face plane
+// is outside the slab (the box is hit from outside only), and a NaN anywhere
+// means "no hit" (std::max would silently drop a NaN and keep the rest).
 double Box::intersect(const Vec3& v, const Vec3& w) const {
     double tmin = -inf;  // the ray enters the last of the three slabs here
     double tmax = inf;   // ... and leaves the first of them here
     for (int i = 0; i < 3; ++i) {
         if (w[i] == 0.0) {
-            // The ray runs parallel to this slab: inside it always or never.
-            if (v[i] <= lower[i] || upper[i] <= v[i]) return inf;
+            // Parallel to this slab: inside it always or never. Dividing
+            // instead would give 0/0 = NaN for a ray in the face plane.
+            if (!(lower[i] < v[i] && v[i] < upper[i])) return inf;
             continue;
         }
         const double tp = (lower[i] - v[i]) / w[i];
         const double tq = (upper[i] - v[i]) / w[i];
+        if (std::isnan(tp) || std::isnan(tq)) return inf;
         tmin = std::max(tmin, std::min(tp, tq));
         tmax = std::min(tmax, std::max(tp, tq));
     }
@@ -29,19 +37,24 @@ double Box::intersect(const Vec3& v, const Vec3& w) const {
     return inf;
 }
 
-// Exercise 8. Move the point into the cube [-0.5, 0.5]³ around the origin:
-// the face it lies on is the one of the coordinate with the largest size.
+// Exercise 8. p lies on the face it is nearest to. The distances to the six
+// face planes are computed directly, |p_i - lower_i| and |upper_i - p_i|:
+// for the face p lies on this difference is exact (Sterbenz's lemma), even
+// for a box 1e8 away from the origin. (Measuring p against the centre in
+// units of the edge lengths, (p - centre) / (upper - lower), rounds the
+// centre and mixes up the faces of a thin box near its edges.)
 Vec3 Box::get_normal(const Vec3& p) const {
-    const Vec3 centre = 0.5 * (lower + upper);
-    const Vec3 edges = upper - lower;
-    const Vec3 q{(p.x - centre.x) / edges.x, (p.y - centre.y) / edges.y, (p.z - centre.z) / edges.z};
-
-    int k = 0;  // the axis of the largest |q_k|; the first one on a tie
-    for (int i = 1; i < 3; ++i)
-        if (std::fabs(q[i]) > std::fabs(q[k])) k = i;
-
+    int axis = 0;        // the axis of the nearest face
+    double side = -1.0;  // -1: the face at lower, +1: the face at upper
+    double nearest = inf;
+    for (int i = 0; i < 3; ++i) {
+        const double below = std::fabs(p[i] - lower[i]);
+        const double above = std::fabs(upper[i] - p[i]);
+        if (below < nearest) nearest = below, axis = i, side = -1.0;
+        if (above < nearest) nearest = above, axis = i, side = 1.0;
+    }
     Vec3 normal{0.0, 0.0, 0.0};
-    normal[k] = q[k] > 0.0 ? 1.0 : (q[k] < 0.0 ? -1.0 : 0.0);
+    normal[axis] = side;
     return normal;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/shading.h"
+#include "core/surface.h"
 #include "core/tracer.h"
 
 namespace rt {
@@ -27,10 +28,17 @@ Vec3 reflection_shader(const Vec3& c, const Vec3& n, const Vec3& p, const Scene&
 
 // Given (not an exercise): the colour of this object at the point p, seen
 // from the direction c, as the weighted sum of ambient, diffuse and mirror light.
-Vec3 SceneObject::shader(const Vec3& p, const Vec3& c_in, const Scene& scene, int depth) const {
+//
+// The reference version first puts the rounded hit point back onto the
+// surface, and starts the mirror ray a proven distance outside it (see
+// core/surface.h): the shadow and mirror rays then never meet the surface they
+// start on, at any scale. The student's version uses p as it comes, like the
+// tutorial; at ordinary scales both give the same image.
+Vec3 SceneObject::shader(const Vec3& p_in, const Vec3& c_in, const Scene& scene, int depth) const {
     const Object& look = this->look();
-    const Vec3 c = normalize(c_in);  // unit vector back along the incoming ray
-    const Vec3 n = get_normal(p);    // outward unit normal at p
+    const Vec3 p = surface_point(*this, p_in);  // the hit point, exactly on the surface
+    const Vec3 c = normalize(c_in);             // unit vector back along the incoming ray
+    const Vec3 n = get_normal(p);               // outward unit normal at p
 
     // Ambient light: the object's own colour, everywhere the same.
     Vec3 color = look.ambient * look.color;
@@ -45,9 +53,10 @@ Vec3 SceneObject::shader(const Vec3& p, const Vec3& c_in, const Scene& scene, in
     }
 
     // Mirror light: what the reflected ray sees, tinted by the object's colour.
-    if (look.reflection > 0.0 && depth > 0)
-        color += look.reflection * reflection_shader(c, n, p, scene, depth - 1) * look.color;
-
+    if (look.reflection > 0.0 && depth > 0) {
+        const Vec3 origin = spawn_origin(*this, p, n);  // just outside the surface
+        color += look.reflection * reflection_shader(c, n, origin, scene, depth - 1) * look.color;
+    }
     return color;
 }
 

@@ -1,0 +1,21 @@
+// Reference solution of exercise 7: the plane.
+#include "core/plane.h"
+
+namespace rt {
+
+// Exercise 7. Put the ray x = v + s*w into n·x + d = 0:
+// n·v + s n·w + d = 0, so s = -(d + n·v) / (n·w).
+double Plane::intersect(const Vec3& v, const Vec3& w) const {
+    const double nw = dot(n, w);
+    // The ray comes from the side n points to only if it runs against n.
+    // (This also excludes rays parallel to the plane, where n·w = 0.)
+    if (nw < 0.0) {
+        const double s = -(d + dot(n, v)) / nw;
+        if (s > 0.0) return s;
+    }
+    return inf;
+}
+
+Vec3 Plane::get_normal(const Vec3&) const { return normalize(n); }
+
+}  // namespace rt

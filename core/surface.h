@@ -1,0 +1,82 @@
+// Points on surfaces, and where secondary rays start, for code that must be
+// right at every scale (the reference shader, the stress tests).
+//
+// A hit point p = v + t*w is rounded: it lies a little in front of or behind
+// the surface, by up to a few units in the last place (ulps) of the largest
+// coordinate involved. A shadow or mirror ray from p may then meet the very
+// surface it starts on ("shadow acne"). The fix of pbrt-v4 and Ray Tracing
+// Gems (ch. 6, Wächter and Binder) is used here: put p back onto the surface,
+// then start the new ray a small, proven distance away from it, along the
+// normal. The distance scales with the coordinates, so it works for a scene
+// measured in micrometres and for one 1e6 away from the origin alike.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <variant>
+
+#include "core/scene_object.h"
+#include "core/vec3.h"
+
+namespace rt {
+
+// The size of the numbers that describe the object: the rounding error of a
+// point on it is a few ulps of this (or of the point's own coordinates).
+inline double coordinate_scale(const Sphere& s) {
+    return std::max({std::fabs(s.m.x), std::fabs(s.m.y), std::fabs(s.m.z)}) + s.r;
+}
+inline double coordinate_scale(const Plane& p) { return std::fabs(p.d) / norm(p.n); }
+inline double coordinate_scale(const Box& b) {
+    return std::max({std::fabs(b.lower.x), std::fabs(b.lower.y), std::fabs(b.lower.z), std::fabs(b.upper.x),
+                     std::fabs(b.upper.y), std::fabs(b.upper.z)});
+}
+inline double coordinate_scale(const SceneObject& object) {
+    return std::visit([](const auto& s) { return coordinate_scale(s); }, object.shape());
+}
+
+// The largest absolute coordinate of p.
+inline double max_abs(const Vec3& p) { return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)}); }
+
+// How far a rounded point on `object` near p may lie from the true surface:
+// 32 units of roundoff (2^-53 each) of the largest number involved. Large
+// enough for every formula of reference/ (the stress tests prove it), and
+// still 1e-14 of the scene's size: no shadow or reflection visibly moves.
+inline double surface_error_bound(const SceneObject& object, const Vec3& p) {
+    constexpr double unit_roundoff = std::numeric_limits<double>::epsilon() / 2.0;
+    return 32.0 * unit_roundoff * std::max(max_abs(p), coordinate_scale(object));
+}
+
+// The point of the surface nearest to p (p itself if that is not defined).
+inline Vec3 surface_point(const Sphere& s, const Vec3& p) {
+    const Vec3 from_centre = p - s.m;
+    const double distance = norm(from_centre);
+    if (!(distance > 0.0) || !std::isfinite(distance)) return p;
+    return s.m + (s.r / distance) * from_centre;
+}
+inline Vec3 surface_point(const Plane& plane, const Vec3& p) {
+    const double height = plane.d + dot(plane.n, p);  // n·p + d = 0 on the plane
+    return p - (height / dot(plane.n, plane.n)) * plane.n;
+}
+inline Vec3 surface_point(const Box& b, const Vec3& p) {
+    // Onto the face get_normal chooses, exactly, and into the face's rectangle.
+    const Vec3 n = b.get_normal(p);
+    Vec3 q{std::clamp(p.x, b.lower.x, b.upper.x), std::clamp(p.y, b.lower.y, b.upper.y),
+           std::clamp(p.z, b.lower.z, b.upper.z)};
+    for (int i = 0; i < 3; ++i)
+        if (n[i] != 0.0) q[i] = n[i] > 0.0 ? b.upper[i] : b.lower[i];
+    return is_finite(q) ? q : p;
+}
+inline Vec3 surface_point(const SceneObject& object, const Vec3& p) {
+    return std::visit([&](const auto& s) { return surface_point(s, p); }, object.shape());
+}
+
+// Where a ray leaving the surface point p (outward unit normal n) towards
+// the outside starts: beyond every rounding error of p, so that it cannot
+// meet the surface it leaves (the outside-only rule does the rest).
+inline Vec3 spawn_origin(const SceneObject& object, const Vec3& p, const Vec3& n) {
+    if (!is_finite(n)) return p;
+    return p + (2.0 * surface_error_bound(object, p)) * n;
+}
+
+}  // namespace rt
