@@ -92,6 +92,9 @@ endfunction()
 rt_add_render(render student)
 rt_add_render(render-reference reference)
 
+# The numerical stress suite and its bench (rt_stress, numerics-bench).
+add_subdirectory(bench/numerics)
+
 if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
 endif()

@@ -47,28 +47,59 @@ inline double surface_error_bound(const SceneObject& object, const Vec3& p) {
     return 32.0 * unit_roundoff * std::max(max_abs(p), coordinate_scale(object));
 }
 
-// The point of the surface nearest to p (p itself if that is not defined).
-inline Vec3 surface_point(const Sphere& s, const Vec3& p) {
+// The outward unit normal at the hit point p as seen by the ray that arrived
+// there, c pointing back along that ray. A ray enters a surface only where
+// the normal faces it (n·c > 0). Near a box's edge the rounded p may lie
+// nearer to the face next to the one the ray entered; then the nearest face
+// that faces the ray is the right one. (A mirror ray reflected at the wrong
+// face would run straight back into the box.)
+inline Vec3 seen_normal(const SceneObject& object, const Vec3& p, const Vec3& c) {
+    const Vec3 n = object.get_normal(p);
+    const Box* box = std::get_if<Box>(&object.shape());
+    if (box == nullptr || dot(n, c) > 0.0) return n;
+    Vec3 best = n;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i)
+        for (const double side : {-1.0, 1.0}) {
+            const double distance = std::fabs(p[i] - (side > 0.0 ? box->upper[i] : box->lower[i]));
+            if (side * c[i] > 0.0 && distance < nearest) {
+                nearest = distance;
+                best = Vec3{0.0, 0.0, 0.0};
+                best[i] = side;
+            }
+        }
+    return best;
+}
+
+// The point of the surface nearest to p (p itself if that is not defined);
+// n is the outward normal at p (seen_normal).
+inline Vec3 surface_point(const Sphere& s, const Vec3& p, const Vec3&) {
     const Vec3 from_centre = p - s.m;
     const double distance = norm(from_centre);
     if (!(distance > 0.0) || !std::isfinite(distance)) return p;
     return s.m + (s.r / distance) * from_centre;
 }
-inline Vec3 surface_point(const Plane& plane, const Vec3& p) {
+inline Vec3 surface_point(const Plane& plane, const Vec3& p, const Vec3&) {
     const double height = plane.d + dot(plane.n, p);  // n·p + d = 0 on the plane
     return p - (height / dot(plane.n, plane.n)) * plane.n;
 }
-inline Vec3 surface_point(const Box& b, const Vec3& p) {
-    // Onto the face get_normal chooses, exactly, and into the face's rectangle.
-    const Vec3 n = b.get_normal(p);
-    Vec3 q{std::clamp(p.x, b.lower.x, b.upper.x), std::clamp(p.y, b.lower.y, b.upper.y),
-           std::clamp(p.z, b.lower.z, b.upper.z)};
-    for (int i = 0; i < 3; ++i)
-        if (n[i] != 0.0) q[i] = n[i] > 0.0 ? b.upper[i] : b.lower[i];
+inline Vec3 surface_point(const Box& b, const Vec3& p, const Vec3& n) {
+    // Exactly onto the face with normal n, and into that face's rectangle,
+    // one ulp away from its edges: there the face is the nearest one, so that
+    // get_normal() of the result names the same face.
+    Vec3 q = p;
+    for (int i = 0; i < 3; ++i) {
+        if (n[i] != 0.0) {
+            q[i] = n[i] > 0.0 ? b.upper[i] : b.lower[i];
+            continue;
+        }
+        const double low = std::nextafter(b.lower[i], b.upper[i]), high = std::nextafter(b.upper[i], b.lower[i]);
+        q[i] = low <= high ? std::clamp(p[i], low, high) : 0.5 * b.lower[i] + 0.5 * b.upper[i];
+    }
     return is_finite(q) ? q : p;
 }
-inline Vec3 surface_point(const SceneObject& object, const Vec3& p) {
-    return std::visit([&](const auto& s) { return surface_point(s, p); }, object.shape());
+inline Vec3 surface_point(const SceneObject& object, const Vec3& p, const Vec3& n) {
+    return std::visit([&](const auto& s) { return surface_point(s, p, n); }, object.shape());
 }
 
 // Where a ray leaving the surface point p (outward unit normal n) towards

@@ -36,9 +36,9 @@ Vec3 reflection_shader(const Vec3& c, const Vec3& n, const Vec3& p, const Scene&
 // tutorial; at ordinary scales both give the same image.
 Vec3 SceneObject::shader(const Vec3& p_in, const Vec3& c_in, const Scene& scene, int depth) const {
     const Object& look = this->look();
-    const Vec3 p = surface_point(*this, p_in);  // the hit point, exactly on the surface
     const Vec3 c = normalize(c_in);             // unit vector back along the incoming ray
-    const Vec3 n = get_normal(p);               // outward unit normal at p
+    const Vec3 n = seen_normal(*this, p_in, c);  // outward unit normal at p (get_normal, checked)
+    const Vec3 p = surface_point(*this, p_in, n);  // the hit point, exactly on the surface
 
     // Ambient light: the object's own colour, everywhere the same.
     Vec3 color = look.ambient * look.color;

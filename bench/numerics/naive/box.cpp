@@ -1,4 +1,6 @@
-// Reference solution of exercise 8: the box (its intersect is given).
+// The tutorial's box: its slab test and the normal from (p - centre) / edges.
+// Built only into the naive bench programs (bench/numerics), never into
+// render or the grader.
 #include <algorithm>
 #include <cmath>
 

@@ -1,4 +1,6 @@
-// Reference solution of exercise 7: the plane.
+// The tutorial's plane, as its formula reads: s = -(d + n·v) / (n·w).
+// Built only into the naive bench programs (bench/numerics), never into
+// render or the grader.
 #include "core/plane.h"
 
 namespace rt {

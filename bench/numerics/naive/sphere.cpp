@@ -1,4 +1,7 @@
-// Reference solution of exercises 2 and 4: the sphere.
+// The tutorial's sphere, exactly as its formulas read (b² - 4ac): the naive
+// implementation the numerical stress bench compares the reference with.
+// Built only into the naive bench programs (bench/numerics), never into
+// render or the grader.
 #include <cmath>
 
 #include "core/sphere.h"

@@ -1,0 +1,11 @@
+# The numerical stress tests (label numerics): the stress suite of
+# bench/numerics (rt_stress) on few trials, so that it runs in seconds, and
+# the scale-invariance renders of the six scenes at 160 x 120.
+add_executable(rt_numerics_tests
+  ${PROJECT_SOURCE_DIR}/tests/test_main.cpp
+  test_scale_invariance.cpp)
+target_link_libraries(rt_numerics_tests PRIVATE rt_reference rt_scenes rt_core doctest::doctest)
+doctest_discover_tests(rt_numerics_tests
+  TEST_PREFIX "numerics: "
+  PROPERTIES LABELS numerics
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
