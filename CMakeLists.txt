@@ -21,6 +21,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(STUDENT_DIR "student" CACHE PATH
     "Folder with the student's sphere.cpp, plane.cpp, box.cpp, shading.cpp (absolute, or relative to the source folder)")
 option(RT_BUILD_TESTS "Build the test suite" ON)
+option(RT_SANITIZE "Build everything with AddressSanitizer and UBSan (tools/sanitize.sh)" OFF)
+option(RT_FUZZ "Build the libFuzzer targets in fuzz/ (Clang only; tools/fuzz.sh)" OFF)
 
 # ---- compiler settings -------------------------------------------------------
 if(MSVC)
@@ -29,6 +31,12 @@ else()
   add_compile_options(
     -Wall -Wextra        # the usual warnings
     -ffp-contract=off)   # no fused multiply-add: the same image on x86, ARM, GCC and Clang
+endif()
+
+if(RT_SANITIZE AND NOT MSVC)
+  # Every error stops the program, so that a test that meets one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # ---- dependencies (packages, never copied sources) ----------------------------
@@ -79,7 +87,7 @@ add_library(rt_scenes OBJECT ${RT_SCENE_SOURCES})
 target_link_libraries(rt_scenes PUBLIC rt_core)
 
 # ---- command-line helpers shared by the programs ------------------------------
-add_library(rt_cli STATIC tools/args.cpp tools/terminal.cpp)
+add_library(rt_cli STATIC tools/args.cpp tools/render_args.cpp tools/terminal.cpp)
 target_link_libraries(rt_cli PUBLIC rt_core)
 
 # ---- programs -----------------------------------------------------------------
@@ -92,8 +100,10 @@ endfunction()
 rt_add_render(render student)
 rt_add_render(render-reference reference)
 
-# The numerical stress suite and its bench (rt_stress, numerics-bench).
+# The numerical stress suite and its bench (rt_stress, numerics-bench), and
+# the fuzz targets with their regression inputs.
 add_subdirectory(bench/numerics)
+add_subdirectory(fuzz)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)

@@ -17,21 +17,12 @@
 #include "core/renderer.h"
 #include "core/scene_registry.h"
 #include "tools/args.h"
+#include "tools/render_args.h"
 #include "tools/terminal.h"
 
 namespace {
 
-struct Options {
-    std::string scene;
-    std::string output;  // default: SCENE.png
-    std::optional<int> width, height;
-    int threads = 0;
-    double scale = 1.0;
-    rt::Vec3 offset{0.0, 0.0, 0.0};
-    rt::SceneParams params;
-    bool list = false;
-    bool help = false;
-};
+using Options = rt::cli::RenderArgs;
 
 void usage(std::ostream& out, const char* program) {
     out << "usage: " << program << " SCENE [options]     render a scene to SCENE.png\n"
@@ -50,34 +41,6 @@ void usage(std::ostream& out, const char* program) {
         << "  --offset X,Y,Z         then move the whole scene by (X, Y, Z)\n"
         << "  --count N, --seed S    object count and random seed of generated scenes\n"
         << "  -h, --help             show this help\n";
-}
-
-Options parse(int argc, char** argv) {
-    Options o;
-    std::vector<std::string> args(argv + 1, argv + argc);
-    for (std::size_t k = 0; k < args.size(); ++k) {
-        const std::string& a = args[k];
-        auto value = [&]() -> const std::string& {
-            if (k + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-            return args[++k];
-        };
-        namespace cli = rt::cli;
-        if (a == "-h" || a == "--help") o.help = true;
-        else if (a == "--list") o.list = true;
-        else if (a == "-o" || a == "--output") o.output = value();
-        else if (a == "--width") o.width = int(cli::parse_integer(a, value(), 1, rt::max_image_side));
-        else if (a == "--height") o.height = int(cli::parse_integer(a, value(), 1, rt::max_image_side));
-        else if (a == "--threads") o.threads = int(cli::parse_integer(a, value(), 1, 1024));
-        else if (a == "--scale") o.scale = cli::parse_number(a, value());
-        else if (a == "--offset") o.offset = cli::parse_vector(a, value());
-        else if (a == "--count") o.params.count = cli::parse_integer(a, value(), 1, 10'000'000);
-        else if (a == "--seed") o.params.seed = unsigned(cli::parse_integer(a, value(), 0, 4294967295LL));
-        else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "' (see --help)");
-        else if (o.scene.empty()) o.scene = a;
-        else throw std::invalid_argument("more than one scene given: '" + o.scene + "' and '" + a + "'");
-    }
-    if (!(o.scale > 0.0)) throw std::invalid_argument("--scale must be > 0");
-    return o;
 }
 
 void list_scenes(std::ostream& out) {
@@ -163,7 +126,7 @@ int run(const Options& o, const char* program) {
 int main(int argc, char** argv) {
     const char* program = RT_PROGRAM_NAME;
     try {
-        const Options o = parse(argc, argv);
+        const Options o = rt::cli::parse_render_args(std::vector<std::string>(argv + 1, argv + argc));
         if (o.help) {
             usage(std::cout, program);
             return 0;
