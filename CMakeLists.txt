@@ -100,10 +100,8 @@ endfunction()
 rt_add_render(render student)
 rt_add_render(render-reference reference)
 
-# The numerical stress suite and its bench (rt_stress, numerics-bench), and
-# the fuzz targets with their regression inputs.
+# The numerical stress suite and its bench (rt_stress, numerics-bench).
 add_subdirectory(bench/numerics)
-add_subdirectory(fuzz)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
@@ -114,3 +112,7 @@ if(RT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The fuzz targets and the replay of their regression inputs (after the tests:
+# their CTest tests need enable_testing()).
+add_subdirectory(fuzz)
