@@ -1,12 +1,14 @@
 // numerics-bench: the stress suite with 1e6 trials per case, and the six
 // scenes rendered at every scale, written as CSV (bench/numerics/results/).
 //
-//   numerics-bench [--trials N] [--seed S] [--out DIR] [--no-renders]
+//   numerics-bench [--trials N] [--seed S] [--out DIR] [--no-kernels] [--no-renders]
+//   numerics-bench --render-times [--out DIR]   (median render time per scene)
 //
 // Built twice: numerics-bench links reference/ (and also runs the kernel
 // cases for the naive and robust formulas in float, double, long double);
 // numerics-bench-naive links the tutorial's formulas (bench/numerics/naive/)
 // and runs the scene cases and renders with them.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -61,6 +63,26 @@ void scale_renders(std::ostream& csv, const std::string& build) {
     }
 }
 
+// Median time of 7 renders of each scene at 640 x 480 (one thread: the
+// numbers compare kernels, not cores), for the image-level comparison.
+void render_times(std::ostream& csv, const std::string& build) {
+    for (const rt::SceneInfo& info : rt::all_scenes()) {
+        if (info.name == "random") continue;
+        const rt::Scene scene = info.make({});
+        std::vector<double> seconds;
+        rt::RenderOptions options;
+        options.threads = 1;
+        for (int k = 0; k < 7; ++k) {
+            const auto start = std::chrono::steady_clock::now();
+            rt::render(scene, options);
+            seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(seconds.begin(), seconds.end());
+        csv << build << ',' << info.name << ',' << seconds[3] << ',' << seconds.front() << '\n';
+        std::printf("%-9s %-9s median %.4f s (min %.4f s)\n", build.c_str(), info.name.c_str(), seconds[3], seconds.front());
+    }
+}
+
 std::ofstream open_csv(const std::string& path) {
     std::ofstream out(path);
     if (!out) throw std::runtime_error("cannot write " + path);
@@ -76,7 +98,7 @@ int main(int argc, char** argv) {
         options.trials = 1000000;
         options.timing = true;
         std::string out_dir = ".";
-        bool renders = true;
+        bool renders = true, kernels = true, only_times = false;
         for (int k = 1; k < argc; ++k) {
             const std::string a = argv[k];
             auto value = [&]() -> std::string {
@@ -87,6 +109,8 @@ int main(int argc, char** argv) {
             else if (a == "--seed") options.seed = std::uint64_t(rt::cli::parse_integer(a, value(), 0, 1LL << 40));
             else if (a == "--out") out_dir = value();
             else if (a == "--no-renders") renders = false;
+            else if (a == "--no-kernels") kernels = false;
+            else if (a == "--render-times") only_times = true;
             else throw std::invalid_argument("unknown option '" + a + "'");
         }
         const std::string build = RT_IMPLEMENTATION;
@@ -94,7 +118,13 @@ int main(int argc, char** argv) {
             std::cerr << "numerics-bench: no type wider than double here (" << rt::stress::oracle_type() << ")\n";
             return 1;
         }
-        if (build == "reference") {
+        if (only_times) {
+            std::ofstream csv = open_csv(out_dir + "/render-times-" + build + ".csv");
+            csv << "build,scene,median_seconds,min_seconds\n";
+            render_times(csv, build);
+            return 0;
+        }
+        if (build == "reference" && kernels) {
             std::ofstream csv = open_csv(out_dir + "/kernels.csv");
             rt::stress::write_csv_header(csv);
             std::vector<rt::stress::Kernels> sets = {

@@ -9,3 +9,16 @@ doctest_discover_tests(rt_numerics_tests
   TEST_PREFIX "numerics: "
   PROPERTIES LABELS numerics
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+add_executable(rt_naive_student_tests ${PROJECT_SOURCE_DIR}/tests/test_main.cpp test_naive_student.cpp)
+target_link_libraries(rt_naive_student_tests PRIVATE rt_naive_student rt_scenes rt_core doctest::doctest)
+target_compile_definitions(rt_naive_student_tests PRIVATE RT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+doctest_discover_tests(rt_naive_student_tests
+  TEST_PREFIX "numerics: "
+  PROPERTIES LABELS numerics
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The bench program itself, on a few trials (it must not rot between runs).
+add_test(NAME "numerics: bench runs (200 trials, no renders)"
+         COMMAND numerics-bench --trials 200 --no-renders --out ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties("numerics: bench runs (200 trials, no renders)" PROPERTIES LABELS numerics)

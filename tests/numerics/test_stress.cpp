@@ -27,7 +27,7 @@ rt::stress::Options few() {
 
 TEST_SUITE("numerics: stress") {
     TEST_CASE("the oracle is wider than double here") {
-        INFO("oracle type: " << rt::stress::oracle_type());
+        INFO("oracle type: " << std::string(rt::stress::oracle_type()));
         REQUIRE(rt::stress::oracle_available());
     }
 

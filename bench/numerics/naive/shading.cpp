@@ -1,4 +1,6 @@
-// The tutorial's shaders, and its shadow test with the absolute t + 1e-10 > 1.
+// The tutorial's shaders, and (RT_TUTORIAL_SHADOW_TEST) its shadow test with the
+// absolute t + 1e-10 > 1; without it, what a student's solution of the
+// exercises does with the engine's shadow test.
 // Built only into the naive bench programs (bench/numerics), never into
 // render or the grader.
 #include <algorithm>
@@ -39,10 +41,15 @@ Vec3 SceneObject::shader(const Vec3& p, const Vec3& c_in, const Scene& scene, in
     // Diffuse light from every light source that is not hidden behind an object.
     if (look.diffuse > 0.0) {
         for (const Vec3& light : scene.lights) {
+#ifdef RT_TUTORIAL_SHADOW_TEST
             // The tutorial's test: the first object the light meets is this
             // one, at t = 1 up to an absolute 1e-10.
             const Obstacle first = nearest_obstacle(scene, light, p - light);
             if (!(first.object == this && first.t + 1e-10 > 1.0)) continue;
+#else
+            // What a student's build does: the engine's shadow test.
+            if (!light_reaches(scene, light, p, *this)) continue;
+#endif
             const Vec3 l = -normalize(p - light);  // unit vector towards the light
             color += look.diffuse * diffuse_shader(l, n) * look.color;
         }
