@@ -50,10 +50,13 @@ bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const S
     const double size = largest(largest(magnitude(light), magnitude(p)),
                                 largest(object_magnitude(self), object_magnitude(*first.object)));
     const double bound = 64.0 * (std::numeric_limits<double>::epsilon() / 2.0) * size;
-    // The tutorial's own tolerance, 1e-10 of the way from the light, stays as
-    // a floor: at ordinary scales it covers the rounding of the plain formulas
-    // a student writes, so that their images match the reference's.
-    const double tolerance = largest(bound, 1e-10 * facing);
+    // For a hit on `self` the tutorial's own tolerance, 1e-10 of the way from
+    // the light, stays as a floor: a surface facing the light cannot shadow
+    // itself (every shape is convex), so such a hit is rounding, and at
+    // ordinary scales 1e-10 covers the rounding of the plain formulas a student
+    // writes (their images match the reference's). Another object close in
+    // front of p is a real contact shadow: there only the bound applies.
+    const double tolerance = first.object == &self ? largest(bound, 1e-10 * facing) : bound;
     return !((1.0 - first.t) * facing > tolerance);
 }
 

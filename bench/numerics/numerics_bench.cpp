@@ -3,6 +3,7 @@
 //
 //   numerics-bench [--trials N] [--seed S] [--out DIR] [--no-kernels] [--no-renders]
 //   numerics-bench --render-times [--out DIR]   (median render time per scene)
+//   numerics-bench --kernel-times [--trials N]  (kernels side by side, medians of 11 rounds)
 //
 // Built twice: numerics-bench links reference/ (and also runs the kernel
 // cases for the naive and robust formulas in float, double, long double);
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
         options.trials = 1000000;
         options.timing = true;
         std::string out_dir = ".";
-        bool renders = true, kernels = true, only_times = false;
+        bool renders = true, kernels = true, only_times = false, only_kernel_times = false;
         for (int k = 1; k < argc; ++k) {
             const std::string a = argv[k];
             auto value = [&]() -> std::string {
@@ -111,12 +112,32 @@ int main(int argc, char** argv) {
             else if (a == "--no-renders") renders = false;
             else if (a == "--no-kernels") kernels = false;
             else if (a == "--render-times") only_times = true;
+            else if (a == "--kernel-times") only_kernel_times = true;
             else throw std::invalid_argument("unknown option '" + a + "'");
         }
         const std::string build = RT_IMPLEMENTATION;
         if (!rt::stress::oracle_available()) {
             std::cerr << "numerics-bench: no type wider than double here (" << rt::stress::oracle_type() << ")\n";
             return 1;
+        }
+        if (only_kernel_times) {
+            // Double-precision kernels side by side; float and long double too.
+            const std::vector<rt::stress::Kernels> sets = {
+                rt::stress::naive_kernels(53), rt::stress::robust_kernels(53), rt::stress::linked_kernels("reference"),
+                rt::stress::naive_kernels(24), rt::stress::robust_kernels(24), rt::stress::naive_kernels(64),
+                rt::stress::robust_kernels(64)};
+            std::ofstream csv = open_csv(out_dir + "/kernel-times.csv");
+            csv << "case";
+            for (const auto& k : sets) csv << ",ns " << k.name;
+            csv << ",robust/naive (double)\n";
+            for (const rt::stress::CaseTiming& t : rt::stress::time_kernel_cases(sets, options)) {
+                csv << '"' << t.name << '"';
+                for (double ns : t.ns_per_test) csv << ',' << ns;
+                csv << ',' << t.ns_per_test[1] / t.ns_per_test[0] << '\n';
+                std::printf("%-18s naive %.1f ns, robust %.1f ns, reference %.1f ns: ratio %.2f\n", t.name.c_str(),
+                            t.ns_per_test[0], t.ns_per_test[1], t.ns_per_test[2], t.ns_per_test[1] / t.ns_per_test[0]);
+            }
+            return 0;
         }
         if (only_times) {
             std::ofstream csv = open_csv(out_dir + "/render-times-" + build + ".csv");

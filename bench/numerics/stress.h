@@ -74,6 +74,7 @@ struct CaseResult {
     long long lit = -1, false_shadows = -1;       // points the light reaches (oracle) / that came out dark
     long long shadowed = -1, false_lights = -1;   // points in shadow (oracle) / that came out lit
     long long spawned = -1, reintersections = -1; // mirror rays / that met the surface they left
+    long long bad_frames = -1;            // cameras whose frame is not orthonormal to 1e-12
     double ns_per_test = -1;              // time per call (Options::timing)
     double slowdown = -1;                 // NaN/Inf inputs: time ratio to ordinary inputs
     bool passed = true;
@@ -91,6 +92,15 @@ struct Report {
 Report run_kernel_cases(const Kernels& kernels, const Options& options);
 // The scene cases: shadows, mirrors and scenes through the linked shader.
 Report run_scene_cases(const std::string& name, const Options& options);
+
+// Time per call of several kernel sets on the inputs of every kernel case,
+// measured side by side: the sets take turns, `rounds` times, and the median
+// of each is kept (ns_per_test[set] for each case, in the order given).
+struct CaseTiming {
+    std::string name;
+    std::vector<double> ns_per_test;
+};
+std::vector<CaseTiming> time_kernel_cases(const std::vector<Kernels>& sets, const Options& options, int rounds = 11);
 
 // The report for people: per case the situation, the figures, the criterion,
 // passed or not, and for a failure where and why (a lesson, not a verdict).

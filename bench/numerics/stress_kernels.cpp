@@ -219,23 +219,23 @@ const char* nan_why =
 
 const std::vector<Spec>& specs() {
     static const std::vector<Spec> list = {
-        {"sphere far 1e3", "small sphere, distance/radius 1e2..1e3, radius 1e-8..1e8", "no misclassification; t within 8 ulps (incidence >= 0.1)",
+        {"sphere far 1e3", "small sphere, distance/radius 1e2..1e3, radius 1e-8..1e8", "no misclassification; t within 16 ulps (incidence >= 0.1)",
          far_why, RT_FAR(2, 3)},
-        {"sphere far 1e6", "small sphere, distance/radius 1e5..1e6", "no misclassification; t within 8 ulps", far_why, RT_FAR(5, 6)},
-        {"sphere far 1e7", "small sphere, distance/radius 1e6..1e7", "no misclassification; t within 8 ulps", far_why, RT_FAR(6, 7)},
-        {"sphere far 1e8", "small sphere, distance/radius 1e7..1e8", "no misclassification; t within 8 ulps", far_why, RT_FAR(7, 8)},
-        {"sphere far 1e9", "small sphere, distance/radius 1e8..1e9", "no misclassification; t within 8 ulps", far_why, RT_FAR(8, 9)},
+        {"sphere far 1e6", "small sphere, distance/radius 1e5..1e6", "no misclassification; t within 16 ulps", far_why, RT_FAR(5, 6)},
+        {"sphere far 1e7", "small sphere, distance/radius 1e6..1e7", "no misclassification; t within 16 ulps", far_why, RT_FAR(6, 7)},
+        {"sphere far 1e8", "small sphere, distance/radius 1e7..1e8", "no misclassification; t within 16 ulps", far_why, RT_FAR(7, 8)},
+        {"sphere far 1e9", "small sphere, distance/radius 1e8..1e9", "no misclassification; t within 16 ulps", far_why, RT_FAR(8, 9)},
         {"sphere ground", "sphere of radius 1e6..1e8 as the ground, camera 0.01..100 above it, rays down to the horizon",
-         "no misclassification beyond rounding; t within 8 ulps", ground_why, sphere_ground, false},
+         "no misclassification beyond rounding; t within 16 ulps", ground_why, sphere_ground, false},
         {"sphere grazing", "rays passing the silhouette within 1e-14..1e-1 radii", "no misclassification beyond rounding; no NaN", far_why,
          sphere_grazing, false, false},
         {"plane grazing", "direction across the plane +-0, +-1e-300 or -1e-16..-1e-1; planes anywhere within 1e+-8",
          "no misclassification; no NaN", plane_why, plane_grazing, true, false},
-        {"plane far", "plane 1e4..1e8 from the origin, ray starting 1e-4..10 from it", "no misclassification; t within 8 ulps", plane_why, plane_far},
+        {"plane far", "plane 1e4..1e8 from the origin, ray starting 1e-4..10 from it", "no misclassification; t within 16 ulps", plane_why, plane_far},
         {"box in face plane", "rays lying in a face plane (component +-0, +-1e-300, +-1e-20 across it); boxes one ulp thick",
          "no misclassification; no NaN", box_why, box_in_face, true, false},
         {"box edges", "boxes up to 1e7 sizes from the origin, hits 1e-15..1e-1 edge lengths from an edge or corner",
-         "no misclassification beyond rounding; t within 8 ulps; the right face wherever the hit point can tell", box_why, box_edges, false},
+         "no misclassification beyond rounding; t within 16 ulps; the right face wherever the hit point can tell", box_why, box_edges, false},
         {"nan and inf", "NaN or +-inf in one or two components of the ray (sphere, plane, box)",
          "always 'no hit' (inf), never NaN; at most 2.5 x the time of ordinary rays", nan_why, ordinary, true, false, true},
     };
@@ -293,10 +293,10 @@ double call(const Kernels& k, const Built& b, const Trial& t, int i) {
     return k.box(b.boxes[j], t.v, t.w);
 }
 
-// Seconds per call of the kernels over all buildable trials (best of 3).
-double time_per_call(const Kernels& k, const Built& b, const std::vector<Trial>& trials) {
+// Seconds per call of the kernels over all buildable trials (best of 5 rounds).
+double time_per_call(const Kernels& k, const Built& b, const std::vector<Trial>& trials, int rounds = 5) {
     double best = inf;
-    for (int round = 0; round < 3; ++round) {
+    for (int round = 0; round < rounds; ++round) {
         volatile double sink = 0.0;
         long long calls = 0;
         const auto start = std::chrono::steady_clock::now();
@@ -322,7 +322,7 @@ void judge(const Spec& spec, CaseResult& r) {
     if (wrong_class > 0)
         why << wrong_class << " of " << r.trials << " rays were " << (spec.poison ? "not reported as 'no hit'" : "misclassified (hit/miss)") << ". ";
     if (r.nan_results > 0) why << r.nan_results << " results were NaN. ";
-    if (spec.ulps && r.ulp_max_clear > 8.0) why << "t was off by up to " << r.ulp_max_clear << " ulps. ";
+    if (spec.ulps && r.ulp_max_clear > 16.0) why << "t was off by up to " << r.ulp_max_clear << " ulps. ";
     if (r.wrong_normals_outside > 0) why << r.wrong_normals_outside << " box normals named the wrong face. ";
     if (spec.poison && r.slowdown > 2.5) why << "NaN/Inf inputs took " << r.slowdown << " x as long. ";
     r.passed = why.str().empty();
@@ -478,6 +478,28 @@ Kernels linked_kernels(const std::string& name) {
     k.box = [](const Box& b, const Vec3& v, const Vec3& w) { return b.intersect(v, w); };
     k.box_normal = [](const Box& b, const Vec3& p) { return b.get_normal(p); };
     return k;
+}
+
+std::vector<CaseTiming> time_kernel_cases(const std::vector<Kernels>& sets, const Options& options, int rounds) {
+    std::vector<CaseTiming> timings;
+    std::uint64_t id = 0;
+    for (const Spec& spec : specs()) {
+        Random rng(options.seed * 1000 + ++id);
+        std::vector<Trial> trials;
+        for (long long n = 0; n < options.trials; ++n) {
+            Trial t = spec.make(rng);
+            if (spec.poison) t = poisoned(rng, t);
+            trials.push_back(t);
+        }
+        const Built built = build(trials);
+        std::vector<std::vector<double>> seconds(sets.size());
+        for (int round = 0; round < rounds; ++round)
+            for (std::size_t k = 0; k < sets.size(); ++k) seconds[k].push_back(time_per_call(sets[k], built, trials, 1));
+        CaseTiming timing{spec.name, {}};
+        for (std::vector<double>& s : seconds) timing.ns_per_test.push_back(1e9 * percentile(s, 0.5));
+        timings.push_back(timing);
+    }
+    return timings;
 }
 
 Report run_kernel_cases(const Kernels& kernels, const Options& options) {

@@ -52,6 +52,7 @@ std::string explain(const Report& report) {
         if (c.shadowed >= 0) out << "false light " << share(c.false_lights, c.shadowed) << "; ";
         if (c.spawned >= 0) out << "re-intersections " << share(c.reintersections, c.spawned) << "; ";
         if (c.slowdown >= 0) out << "time x" << c.slowdown << " of ordinary rays; ";
+        if (c.bad_frames >= 0) out << "camera frames not orthonormal " << share(c.bad_frames, c.trials) << "; ";
         out << "NaN " << c.nan_results << "\n        criterion: " << c.criterion << "\n";
         if (!c.passed) out << "        why: " << c.why << "\n";
     }
@@ -72,7 +73,7 @@ void write_csv(std::ostream& out, const Report& report, const std::string& machi
             << c.ulp_p99 << ',' << c.ulp_max << ',' << c.ulp_max_clear << ',' << c.wrong_normals << ','
             << c.wrong_normals_outside << ',' << c.nan_results << ',' << c.lit << ',' << c.false_shadows << ','
             << c.shadowed << ',' << c.false_lights << ',' << c.spawned << ',' << c.reintersections << ','
-            << c.ns_per_test << ',' << c.slowdown << ',' << (c.passed ? "yes" : "no") << '\n';
+            << c.bad_frames << ',' << c.ns_per_test << ',' << c.slowdown << ',' << (c.passed ? "yes" : "no") << '\n';
     }
 }
 

@@ -442,16 +442,19 @@ Report run_scene_cases(const std::string& name, const Options& options) {
         r.criterion = "no NaN pixel; an orthonormal camera frame";
         Random rng(options.seed * 1000 + ++id);
         r.trials = std::max(1LL, n / 200);
-        r.misclassified = 0;
+        r.bad_frames = 0;
         for (long long k = 0; k < r.trials; ++k) {
             try {
-                r.nan_results += degenerate_camera(rng, r.misclassified);
+                r.nan_results += degenerate_camera(rng, r.bad_frames);
             } catch (const SceneError&) {
                 ++r.skipped;
             }
         }
-        r.passed = r.nan_results == 0 && r.misclassified == 0;
-        if (!r.passed) r.why = "the camera frame was not orthonormal or pixels came out NaN.";
+        r.passed = r.nan_results == 0 && r.bad_frames == 0;
+        if (!r.passed)
+            r.why = "the camera frame was not orthonormal or pixels came out NaN. (core/camera.cpp: for views within "
+                    "1e-9 of vertical the frame falls back to right = (1, 0, 0), which is perpendicular to the view "
+                    "direction only to about 1e-10.)";
         report.cases.push_back(r);
     }
     return report;

@@ -109,6 +109,9 @@ TEST_SUITE("numerics: kernels") {
             CHECK_FALSE(rt::light_reaches(scene, far_light, s * Vec3{0, 0, 2}, ball));      // the ball's underside
             // The floor right at the box's foot, on the light's side: lit.
             CHECK(rt::light_reaches(scene, s * Vec3{10, 0, 10}, s * Vec3{1 + 1e-12, 0, 0}, floor));
+            // ... and just behind it, under a sun 1e9 away: the contact shadow stays
+            // (a tolerance relative to the light's distance would lose it).
+            CHECK_FALSE(rt::light_reaches(scene, s * Vec3{1e9, 0, 1e9}, s * Vec3{-1.05, 0, 0}, floor));
         }
     }
 }

@@ -51,7 +51,7 @@ TEST_SUITE("numerics: stress") {
                 // core/camera.cpp's fallback for nearly vertical views (horizontal
                 // part below 1e-9) is only orthogonal to within 1e-10: reported,
                 // not part of this suite's fixes.
-                if (!c.passed) MESSAGE("known: " << c.misclassified << " camera frames not orthonormal to 1e-12");
+                if (!c.passed) MESSAGE("known: " << c.bad_frames << " camera frames not orthonormal to 1e-12");
                 continue;
             }
             CHECK(c.passed);
