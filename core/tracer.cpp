@@ -33,7 +33,13 @@ bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const S
     const double facing = dot(n, light - p);  // > 0: the light is on the outer side of the surface at p
     if (!(facing > 0.0)) return false;        // (also when n is NaN or zero)
     const Obstacle first = nearest_obstacle(scene, light, p - light);
-    if (!first) return true;
+    if (!first || !(first.t < 1.0)) return true;  // nothing in front of p
+    // For a hit on `self` the tutorial's own tolerance, 1e-10 of the way from
+    // the light, is enough: a surface facing the light cannot shadow itself
+    // (every shape is convex), so such a hit is rounding, and at ordinary
+    // scales 1e-10 covers the rounding of the plain formulas a student writes
+    // (their images match the reference's). The common case, decided at once.
+    if (first.object == &self && 1.0 - first.t < 1e-10) return true;
 
     auto largest = [](double a, double b) { return a > b ? a : b; };
     auto magnitude = [&](const Vec3& x) { return largest(std::fabs(x.x), largest(std::fabs(x.y), std::fabs(x.z))); };
@@ -50,14 +56,9 @@ bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const S
     const double size = largest(largest(magnitude(light), magnitude(p)),
                                 largest(object_magnitude(self), object_magnitude(*first.object)));
     const double bound = 64.0 * (std::numeric_limits<double>::epsilon() / 2.0) * size;
-    // For a hit on `self` the tutorial's own tolerance, 1e-10 of the way from
-    // the light, stays as a floor: a surface facing the light cannot shadow
-    // itself (every shape is convex), so such a hit is rounding, and at
-    // ordinary scales 1e-10 covers the rounding of the plain formulas a student
-    // writes (their images match the reference's). Another object close in
-    // front of p is a real contact shadow: there only the bound applies.
-    const double tolerance = first.object == &self ? largest(bound, 1e-10 * facing) : bound;
-    return !((1.0 - first.t) * facing > tolerance);
+    // Beyond 1e-10, and for another object close in front of p (a real
+    // contact shadow), the bound decides.
+    return !((1.0 - first.t) * facing > bound);
 }
 
 }  // namespace rt

@@ -11,10 +11,11 @@ namespace {
 // d + a·b. The plain sum is exact enough unless its terms cancel, as for a
 // ray that starts close to a plane far from the origin (d + n·v: two large
 // numbers of opposite sign) or one that grazes it (n·w). Then it is
-// recomputed as if in twice the precision.
-double plane_sum(double d, const Vec3& a, const Vec3& b) {
-    const double plain = d + dot(a, b);
-    const double size = std::fabs(d) + std::fabs(a.x * b.x) + std::fabs(a.y * b.y) + std::fabs(a.z * b.z);
+// recomputed as if in twice the precision (the rare, slower path).
+inline double plane_sum(double d, const Vec3& a, const Vec3& b) {
+    const double x = a.x * b.x, y = a.y * b.y, z = a.z * b.z;
+    const double plain = d + ((x + y) + z);
+    const double size = std::fabs(d) + std::fabs(x) + std::fabs(y) + std::fabs(z);
     if (std::fabs(plain) * 2.0 >= size) return plain;  // at most one bit lost: keep it
     return exact::offset_dot(d, a, b);
 }

@@ -46,10 +46,15 @@ double accurate_c(const Vec3& s, const Vec3& e, double r) {
 double Sphere::intersect(const Vec3& v, const Vec3& w) const {
     const double a = dot(w, w);
     const Vec3 f = v - m;
+    // The ray can enter only if the centre lies ahead (b > 0); otherwise the
+    // smaller root is <= 0. Checked first: it is cheap, and it is the answer
+    // for every ray leaving a sphere's surface. (Written so that NaN or
+    // infinite input also means "no hit": every comparison with NaN is false.)
     double b, discriminant, c;  // discriminant = b² - a c, computed stably
     if (dot(f, f) >= 4.0 * r * r) {
         // The origin is at least one radius away from the surface: formula 1.
         b = -dot(f, w);
+        if (!(b > 0.0)) return inf;
         c = dot(f, f) - r * r;
         const Vec3 offset = f + (b / a) * w;  // from the centre to the nearest point of the line
         discriminant = a * (r * r - dot(offset, offset));
@@ -57,13 +62,12 @@ double Sphere::intersect(const Vec3& v, const Vec3& w) const {
         // Close to the surface: formula 2, with the exact difference f + e = v - m.
         const Vec3 e{exact::two_sum(v.x, -m.x).lo, exact::two_sum(v.y, -m.y).lo, exact::two_sum(v.z, -m.z).lo};
         b = -(dot(f, w) + dot(e, w));
+        if (!(b > 0.0)) return inf;
         c = accurate_c(f, e, r);
         discriminant = b * b - a * c;
     }
-    // The ray enters the sphere only if the line passes through it (not just
-    // touching it) and the centre lies ahead (b > 0); otherwise the smaller
-    // root is <= 0. Written so that NaN or infinite input also means "no hit".
-    if (!(discriminant > 0.0) || !(b > 0.0)) return inf;
+    // The line must pass through the sphere, not just touch it.
+    if (!(discriminant > 0.0)) return inf;
     const double t = c / (b + std::sqrt(discriminant));  // formula 3
     // t <= 0 (c <= 0): the ray starts on or inside the sphere. Seen from
     // inside, a sphere is not hit: only its outside counts.

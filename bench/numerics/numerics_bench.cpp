@@ -1,7 +1,7 @@
 // numerics-bench: the stress suite with 1e6 trials per case, and the six
 // scenes rendered at every scale, written as CSV (bench/numerics/results/).
 //
-//   numerics-bench [--trials N] [--seed S] [--out DIR] [--no-kernels] [--no-renders]
+//   numerics-bench [--trials N] [--seed S] [--out DIR] [--machine TAG] [--no-kernels] [--no-renders]
 //   numerics-bench --render-times [--out DIR]   (median render time per scene)
 //   numerics-bench --kernel-times [--trials N]  (kernels side by side, medians of 11 rounds)
 //
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
         rt::stress::Options options;
         options.trials = 1000000;
         options.timing = true;
-        std::string out_dir = ".";
+        std::string out_dir = ".", machine;
         bool renders = true, kernels = true, only_times = false, only_kernel_times = false;
         for (int k = 1; k < argc; ++k) {
             const std::string a = argv[k];
@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
             if (a == "--trials") options.trials = rt::cli::parse_integer(a, value(), 1, 100000000);
             else if (a == "--seed") options.seed = std::uint64_t(rt::cli::parse_integer(a, value(), 0, 1LL << 40));
             else if (a == "--out") out_dir = value();
+            else if (a == "--machine") machine = value();  // a tag for the CSV's first column
             else if (a == "--no-renders") renders = false;
             else if (a == "--no-kernels") kernels = false;
             else if (a == "--render-times") only_times = true;
@@ -155,7 +156,7 @@ int main(int argc, char** argv) {
                 sets.push_back(rt::stress::naive_kernels(64)), sets.push_back(rt::stress::robust_kernels(64));
             for (const rt::stress::Kernels& k : sets) {
                 const rt::stress::Report report = rt::stress::run_kernel_cases(k, options);
-                rt::stress::write_csv(csv, report, "");
+                rt::stress::write_csv(csv, report, machine);
                 std::cout << rt::stress::explain(report) << std::flush;
             }
         }
@@ -163,7 +164,7 @@ int main(int argc, char** argv) {
             std::ofstream csv = open_csv(out_dir + "/scenes-" + build + ".csv");
             rt::stress::write_csv_header(csv);
             const rt::stress::Report report = rt::stress::run_scene_cases(build, options);
-            rt::stress::write_csv(csv, report, "");
+            rt::stress::write_csv(csv, report, machine);
             std::cout << rt::stress::explain(report) << std::flush;
         }
         if (renders) {

@@ -67,23 +67,26 @@ T sphere(const V3<T>& v, const V3<T>& w, const V3<T>& m, T r) {
     T b, discriminant, c;
     if (dot(f, f) >= T(4) * r * r) {
         b = -dot(f, w);
+        if (!(b > T(0))) return none<T>;
         c = dot(f, f) - r * r;
         const V3<T> offset = f + (b / a) * w;
         discriminant = a * (r * r - dot(offset, offset));
     } else {
         const V3<T> e{two_sum(v.x, -m.x).lo, two_sum(v.y, -m.y).lo, two_sum(v.z, -m.z).lo};
         b = -(dot(f, w) + dot(e, w));
+        if (!(b > T(0))) return none<T>;
         c = accurate_c(f, e, r);
         discriminant = b * b - a * c;
     }
-    if (!(discriminant > T(0)) || !(b > T(0))) return none<T>;
+    if (!(discriminant > T(0))) return none<T>;
     const T t = c / (b + std::sqrt(discriminant));
     return t > T(0) ? t : none<T>;
 }
 
 template <typename T> T plane_sum(T d, const V3<T>& a, const V3<T>& b) {
-    const T plain = d + dot(a, b);
-    const T size = std::fabs(d) + std::fabs(a.x * b.x) + std::fabs(a.y * b.y) + std::fabs(a.z * b.z);
+    const T x = a.x * b.x, y = a.y * b.y, z = a.z * b.z;
+    const T plain = d + ((x + y) + z);
+    const T size = std::fabs(d) + std::fabs(x) + std::fabs(y) + std::fabs(z);
     if (std::fabs(plain) * T(2) >= size) return plain;
     return offset_dot(d, a, b);
 }

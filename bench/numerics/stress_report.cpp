@@ -62,7 +62,7 @@ std::string explain(const Report& report) {
 void write_csv_header(std::ostream& out) {
     out << "machine,kernels,case,trials,skipped,oracle_hits,misclassified,misclassified_beyond_rounding,"
            "ulp_median,ulp_p99,ulp_max,ulp_max_incidence_ge_0.1,wrong_box_faces,wrong_box_faces_decidable,"
-           "nan_results,lit,false_shadows,shadowed,false_lights,spawned,reintersections,ns_per_test,"
+           "nan_results,lit,false_shadows,shadowed,false_lights,spawned,reintersections,bad_camera_frames,ns_per_test,"
            "nan_slowdown,passed\n";
 }
 
