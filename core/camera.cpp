@@ -16,10 +16,12 @@ namespace {
 // +y: the image's right is +x. (Looking down, +y is at the top of the image
 // as on a map.) This is the limit of the course's formula for views tending
 // to vertical from the +y side, so nothing jumps there; the threshold 1e-9 is
-// far below what a pixel can show and far above rounding noise.
+// far below what a pixel can show and far above rounding noise. Below the
+// threshold the view may still be a tiny bit off vertical, so the part of x
+// along the direction is removed: right stays exactly perpendicular to it.
 Vec3 image_right(const Vec3& direction) {
     const Vec3 right = cross(direction, Vec3{0.0, 0.0, 1.0});
-    if (norm(right) < 1e-9) return {1.0, 0.0, 0.0};
+    if (norm(right) < 1e-9) return normalize(Vec3{1.0, 0.0, 0.0} - direction.x * direction);
     return normalize(right);
 }
 

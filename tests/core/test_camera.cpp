@@ -60,6 +60,12 @@ TEST_SUITE("camera") {
         check_close(up.width(), {1, 0, 0});
         check_close(up.height(), {0, 1, 0});
 
+        // Below the threshold but not exactly vertical: the frame stays orthonormal.
+        const Camera almost({0, 0, 10}, {3e-9, 1e-9, 0}, 0.25 * rt::pi);
+        CHECK(std::fabs(rt::dot(almost.width(), almost.direction())) < 1e-15);
+        CHECK(std::fabs(rt::dot(almost.height(), almost.direction())) < 1e-15);
+        CHECK(rt::norm(almost.width()) == doctest::Approx(1.0).epsilon(1e-15));
+
         // Agrees with the course's formula for a view tilted towards +y by a tiny angle.
         const Camera nearly_down({0, 0, 10}, {0, 1e-6, 0}, 0.25 * rt::pi);
         check_close(nearly_down.width(), down.width(), 1e-9);
