@@ -47,13 +47,6 @@ TEST_SUITE("numerics: stress") {
         for (const rt::stress::CaseResult& c : report.cases) {
             INFO(rt::stress::explain({report.kernels, report.seed, {c}}));
             CHECK(c.nan_results == 0);
-            if (c.name == "degenerate cameras") {
-                // core/camera.cpp's fallback for nearly vertical views (horizontal
-                // part below 1e-9) is only orthogonal to within 1e-10: reported,
-                // not part of this suite's fixes.
-                if (!c.passed) MESSAGE("known: " << c.bad_frames << " camera frames not orthonormal to 1e-12");
-                continue;
-            }
             CHECK(c.passed);
         }
     }
