@@ -42,8 +42,8 @@ endif()
 
 # ---- the engine ---------------------------------------------------------------
 add_library(rt_core STATIC
-  core/camera.cpp core/image.cpp core/renderer.cpp core/scene.cpp
-  core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
+  core/accel.cpp core/bounds.cpp core/bvh.cpp core/camera.cpp core/image.cpp core/renderer.cpp
+  core/sampler.cpp core/scene.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(rt_core PRIVATE PNG::PNG)

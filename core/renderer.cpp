@@ -4,20 +4,33 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
-#include "core/shading.h"
+#include "core/accel.h"
+#include "core/sampler.h"
 #include "core/tracer.h"
 
 namespace rt {
 
-Vec3 trace_pixel(const Scene& scene, int i, int j) {
-    const Ray ray = scene.camera.ray(i, j);
+Vec3 trace_ray(const Scene& scene, const Ray& ray, int depth) {
     const Obstacle hit = nearest_obstacle(scene, ray.v, ray.w);
     if (!hit) return {0.0, 0.0, 0.0};
-    return hit.object->shader(ray.v + hit.t * ray.w, -ray.w, scene, max_recursion_depth);
+    return hit.object->shader(ray.v + hit.t * ray.w, -ray.w, scene, depth);
+}
+
+Vec3 trace_pixel(const Scene& scene, int i, int j) {
+    return trace_ray(scene, scene.camera.ray(i, j), max_recursion_depth);
+}
+
+Ray camera_ray(const Camera& camera, double i, double j) {
+    // The formula of Camera::ray, with i and j not necessarily whole.
+    const Vec3 dy = ((i - 0.5 * (camera.pixels_y() - 1)) * camera.pixelsize()) * camera.height();
+    const Vec3 dx = ((j - 0.5 * (camera.pixels_x() - 1)) * camera.pixelsize()) * camera.width();
+    return {camera.position(), camera.direction() + dx + dy};
 }
 
 Vec3 expose(const Vec3& color, double photo_exposure) {
@@ -36,52 +49,105 @@ unsigned char to_8bit(double x) {
 
 namespace {
 
-// Renders one row of the image; returns how many pixels were NaN.
-long long render_row(const Scene& scene, int i, Image& image) {
-    long long nan_pixels = 0;
-    for (int j = 0; j < image.width; ++j) {
-        const Vec3 color = expose(trace_pixel(scene, i, j), scene.photo_exposure);
-        std::uint8_t* out = image.pixel(i, j);
+// The image is cut into tiles of this size, handed out to the threads one
+// after the other. A tile's rays run through nearby parts of the scene, so
+// what one ray brought into the processor's cache serves the next.
+constexpr int tile_width = 32;
+constexpr int tile_height = 8;
+
+struct Tile {
+    int row, column, rows, columns;
+};
+
+class TileRenderer {
+public:
+    TileRenderer(const Scene& scene, const RenderOptions& options, Image& image)
+        : scene_(scene), depth_(options.max_depth), sampler_(options.samples_per_pixel, options.seed),
+          image_(image) {}
+
+    // Renders one tile; returns how many of its pixels were NaN.
+    long long render(const Tile& tile) const {
+        long long nan_pixels = 0;
+        for (int i = tile.row; i < tile.row + tile.rows; ++i)
+            for (int j = tile.column; j < tile.column + tile.columns; ++j) nan_pixels += store(i, j, colour(i, j));
+        return nan_pixels;
+    }
+
+private:
+    // The average of the pixel's samples, before exposure.
+    Vec3 colour(int i, int j) const {
+        if (sampler_.count() == 1) return trace_ray(scene_, scene_.camera.ray(i, j), depth_);
+        Vec3 sum{0.0, 0.0, 0.0};
+        for (int s = 0; s < sampler_.count(); ++s) {
+            const PixelOffset o = sampler_.offset(i, j, s);
+            sum += trace_ray(scene_, camera_ray(scene_.camera, i + o.di, j + o.dj), depth_);
+        }
+        return sum / double(sampler_.count());
+    }
+
+    int store(int i, int j, const Vec3& raw) const {
+        const Vec3 color = expose(raw, scene_.photo_exposure);
+        std::uint8_t* out = image_.pixel(i, j);
         if (std::isnan(color.x) || std::isnan(color.y) || std::isnan(color.z)) {
             // Magenta stands out in any scene: the grader and render report it too.
             out[0] = 255, out[1] = 0, out[2] = 255;
-            ++nan_pixels;
-            continue;
+            return 1;
         }
         out[0] = to_8bit(color.x);
         out[1] = to_8bit(color.y);
         out[2] = to_8bit(color.z);
+        return 0;
     }
-    return nan_pixels;
+
+    const Scene& scene_;
+    int depth_;
+    PixelSampler sampler_;
+    Image& image_;
+};
+
+Tile tile_number(int k, const Image& image) {
+    const int per_row = (image.width + tile_width - 1) / tile_width;
+    const int row = (k / per_row) * tile_height, column = (k % per_row) * tile_width;
+    return {row, column, std::min(tile_height, image.height - row), std::min(tile_width, image.width - column)};
 }
 
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+    if (options.samples_per_pixel < 1) throw std::invalid_argument("render: samples_per_pixel must be at least 1");
+    if (options.max_depth < 0) throw std::invalid_argument("render: max_depth must not be negative");
     const Camera& camera = scene.camera;
     Image image(camera.pixels_x(), camera.pixels_y());
+    const int tiles = ((image.width + tile_width - 1) / tile_width) * ((image.height + tile_height - 1) / tile_height);
 
     int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, std::max(1, image.height));
+    threads = std::clamp(threads, 1, tiles);
 
-    // Every pixel is computed on its own, so handing out rows in any order
+    // Built once, before the threads start; read by all of them.
+    const std::unique_ptr<const Accel> accel = options.accelerate ? std::make_unique<const Accel>(scene) : nullptr;
+    const TileRenderer renderer(scene, options, image);
+    const long long pixels = (long long)image.width * image.height;
+
+    // Every pixel is computed on its own, so handing out tiles in any order
     // to any number of threads gives the same image.
-    std::atomic<int> next_row{0};
-    std::atomic<int> rows_done{0};
+    std::atomic<int> next_tile{0};
+    std::atomic<long long> pixels_done{0};
     std::atomic<long long> nan_pixels{0};
     std::exception_ptr failure;  // the first exception a thread met, if any
     std::mutex failure_mutex;
     auto work = [&](bool reports_progress) {
+        const UseAccel use(scene, accel.get());
         long long nans = 0;
         try {
-            for (int i = next_row++; i < image.height; i = next_row++) {
-                nans += render_row(scene, i, image);
-                const int done = ++rows_done;
-                if (reports_progress && options.progress) options.progress(done, image.height);
+            for (int k = next_tile++; k < tiles; k = next_tile++) {
+                const Tile tile = tile_number(k, image);
+                nans += renderer.render(tile);
+                const long long done = pixels_done += (long long)tile.rows * tile.columns;
+                if (reports_progress && options.progress) options.progress(int(done * image.height / pixels), image.height);
             }
         } catch (...) {
             // Stop the other threads too, and hand the exception to the caller.
-            next_row = image.height;
+            next_tile = tiles;
             const std::lock_guard<std::mutex> lock(failure_mutex);
             if (!failure) failure = std::current_exception();
         }

@@ -18,7 +18,14 @@ struct Obstacle {
 
 // Asks every object of the scene for its intersect(v, w) and keeps the
 // smallest t. On a tie the object that comes first in the list wins.
+// (During render() a prepared scene, core/accel.h, gives the same answer
+// without asking the objects the ray cannot reach.)
 Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w);
+
+// Given t_self = self.intersect(v, w): is `self` the nearest obstacle on the
+// ray, i.e. is nearest_obstacle(scene, v, w) == {&self, t_self}? The same
+// answer, but found faster: it stops at the first object in front of `self`.
+bool is_nearest(const Scene& scene, const Vec3& v, const Vec3& w, const SceneObject& self, double t_self);
 
 // The shadow test: does the light at `light` reach the point p on the object
 // `self`? It does if the ray from the light towards p meets `self` first and

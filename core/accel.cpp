@@ -1,0 +1,113 @@
+#include "core/accel.h"
+
+#include <cmath>
+#include <variant>
+
+namespace rt {
+
+namespace {
+
+// The largest coordinate the scene uses: the yardstick for the margin below.
+double scene_scale(const Scene& scene, const std::vector<Bounds>& boxes) {
+    double scale = 0.0;
+    auto extend = [&](const Vec3& p) {
+        scale = std::max({scale, std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    };
+    extend(scene.camera.position());
+    for (const Vec3& light : scene.lights) extend(light);
+    for (const Bounds& b : boxes) extend(b.lower), extend(b.upper);
+    return scale;
+}
+
+// A hit point that an intersect() computes may lie a little outside the
+// object: rounding in t, and in v + t*w. Each box is grown by a margin far
+// above such rounding (1e-7 of the scene's size, where double rounding is
+// about 1e-16) and far below anything an image can show, so the tree never
+// drops a hit that the plain scan would find.
+constexpr double relative_margin = 1e-7;
+
+// Chooses between two objects hit at the same t: the one listed first.
+bool before(const SceneObject* a, const SceneObject* b) { return a < b; }
+
+}  // namespace
+
+Accel::Accel(const Scene& scene) {
+    std::vector<Bounds> boxes;
+    for (const SceneObject& object : scene.objects) {
+        if (const auto* plane = std::get_if<Plane>(&object.shape())) {
+            planes_.push_back(plane);
+            plane_objects_.push_back(&object);
+        } else if (const std::optional<Bounds> b = bounds_of(object)) {
+            bounded_.push_back(&object);
+            boxes.push_back(*b);
+        }
+    }
+    if (bounded_.size() < min_tree_size) return;
+    const double scale = scene_scale(scene, boxes);
+    for (Bounds& b : boxes) {
+        const Vec3 s = b.size();
+        b = padded(b, relative_margin * (scale + std::max({s.x, s.y, s.z})));
+    }
+    tree_ = Bvh(boxes);
+    std::vector<const SceneObject*> in_leaf_order(bounded_.size());
+    for (std::size_t k = 0; k < in_leaf_order.size(); ++k) in_leaf_order[k] = bounded_[tree_.items()[k]];
+    bounded_.swap(in_leaf_order);
+}
+
+Obstacle Accel::nearest(const Vec3& v, const Vec3& w) const {
+    Obstacle best;
+    auto consider = [&best](const SceneObject* object, double t) {
+        if (t < best.t || (t == best.t && best.object != nullptr && before(object, best.object)))
+            best.t = t, best.object = object;
+    };
+    for (std::size_t k = 0; k < planes_.size(); ++k) consider(plane_objects_[k], planes_[k]->intersect(v, w));
+    if (tree_.empty()) {
+        for (const SceneObject* object : bounded_) consider(object, object->intersect(v, w));
+        return best;
+    }
+    tree_.traverse(BoxRay(v, w), best.t, [&](std::uint32_t first, std::uint32_t count) {
+        for (std::uint32_t k = first; k < first + count; ++k) consider(bounded_[k], bounded_[k]->intersect(v, w));
+        return false;  // look on: a nearer object may follow
+    });
+    return best;
+}
+
+bool Accel::is_nearest(const Vec3& v, const Vec3& w, const SceneObject& self, double t_self) const {
+    if (!(t_self < inf)) return false;  // also NaN: the plain scan never picks it
+    auto in_front = [&](const SceneObject* object, double t) {
+        return object != &self && (t < t_self || (t == t_self && before(object, &self)));
+    };
+    for (std::size_t k = 0; k < planes_.size(); ++k)
+        if (in_front(plane_objects_[k], planes_[k]->intersect(v, w))) return false;
+    if (tree_.empty()) {
+        for (const SceneObject* object : bounded_)
+            if (object != &self && in_front(object, object->intersect(v, w))) return false;
+        return true;
+    }
+    const bool blocked = tree_.traverse(BoxRay(v, w), t_self, [&](std::uint32_t first, std::uint32_t count) {
+        for (std::uint32_t k = first; k < first + count; ++k)
+            if (bounded_[k] != &self && in_front(bounded_[k], bounded_[k]->intersect(v, w))) return true;
+        return false;
+    });
+    return !blocked;
+}
+
+namespace {
+thread_local const Scene* active_scene = nullptr;
+thread_local const Accel* active_accel = nullptr;
+}  // namespace
+
+UseAccel::UseAccel(const Scene& scene, const Accel* accel)
+    : previous_scene_(active_scene), previous_accel_(active_accel) {
+    active_scene = &scene;
+    active_accel = accel;
+}
+
+UseAccel::~UseAccel() {
+    active_scene = previous_scene_;
+    active_accel = previous_accel_;
+}
+
+const Accel* accel_for(const Scene& scene) { return active_scene == &scene ? active_accel : nullptr; }
+
+}  // namespace rt

@@ -1,0 +1,72 @@
+// The prepared scene: what render() builds once so that the search for the
+// nearest obstacle does not have to ask every object for every ray.
+//
+// - Planes are unbounded: they stay in a list of their own and are asked
+//   for every ray (a plane test is a few multiplications).
+// - Spheres and boxes go into a bounding volume hierarchy (bvh.h) once there
+//   are enough of them for it to pay; a handful stay in a plain list.
+//
+// The answers are exactly those of the plain scan in tracer.cpp, for any
+// correct intersect() (one whose hit point lies on the object, up to
+// rounding): the smallest t, and on equal t the object listed first. The
+// tests in tests/perf/ compare the two on every scene, pixel for pixel.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/bvh.h"
+#include "core/scene.h"
+#include "core/tracer.h"
+
+namespace rt {
+
+class Accel {
+public:
+    // Below this many spheres and boxes a plain list is faster than a tree
+    // (measured with bench/kernels: the tree's box tests cost more than the
+    // few intersect calls they save).
+    static constexpr std::size_t min_tree_size = 8;
+
+    explicit Accel(const Scene& scene);
+    Accel(const Accel&) = delete;
+    Accel& operator=(const Accel&) = delete;
+
+    // The same answer as the plain scan over scene.objects.
+    Obstacle nearest(const Vec3& v, const Vec3& w) const;
+
+    // True if `self`, met at t_self, is the nearest obstacle on the ray: no
+    // object meets it before t_self, nor at t_self if listed before `self`.
+    // Stops at the first object that does ("any hit").
+    bool is_nearest(const Vec3& v, const Vec3& w, const SceneObject& self, double t_self) const;
+
+    bool has_tree() const { return !tree_.empty(); }
+
+private:
+    std::vector<const Plane*> planes_;           // every plane, in list order
+    std::vector<const SceneObject*> plane_objects_;
+    std::vector<const SceneObject*> bounded_;    // spheres and boxes in tree (leaf) order, or list order
+    Bvh tree_;                                   // empty when the list is short
+};
+
+// Makes nearest_obstacle() and is_nearest() of tracer.h use `accel` for
+// `scene` on the calling thread while this object lives. The exercise
+// functions pass a `const Scene&` from call to call and cannot carry the
+// prepared scene; this is how it reaches the search. With accel == nullptr
+// the plain scan is used (the brute-force path of the benchmarks).
+class UseAccel {
+public:
+    UseAccel(const Scene& scene, const Accel* accel);
+    ~UseAccel();
+    UseAccel(const UseAccel&) = delete;
+    UseAccel& operator=(const UseAccel&) = delete;
+
+private:
+    const Scene* previous_scene_;
+    const Accel* previous_accel_;
+};
+
+// The accel in use for `scene` on this thread, or nullptr.
+const Accel* accel_for(const Scene& scene);
+
+}  // namespace rt
