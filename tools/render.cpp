@@ -26,6 +26,8 @@ struct Options {
     std::string output;  // default: SCENE.png
     std::optional<int> width, height;
     int threads = 0;
+    int samples_per_pixel = 1;
+    bool brute_force = false;
     double scale = 1.0;
     rt::Vec3 offset{0.0, 0.0, 0.0};
     rt::SceneParams params;
@@ -46,10 +48,17 @@ void usage(std::ostream& out, const char* program) {
         << "  --height H             image height in pixels (default 480, or W * 3/4)\n"
         << "                         another size keeps the horizontal field of view\n"
         << "  --threads N            how many threads render (default: all cores)\n"
+        << "  --spp N                rays per pixel, averaged (anti-aliasing; default 1:\n"
+        << "                         through the pixel centre, as the course and the grader do)\n"
         << "  --scale S              multiply every length in the scene by S\n"
         << "  --offset X,Y,Z         then move the whole scene by (X, Y, Z)\n"
-        << "  --count N, --seed S    object count and random seed of generated scenes\n"
-        << "  -h, --help             show this help\n";
+        << "  --count N              object count of generated scenes (`random`)\n"
+        << "  --seed S               random seed of generated scenes and of --spp (default 1)\n"
+        << "  -h, --help             show this help\n"
+        << "\n"
+        << "for benchmarks:\n"
+        << "  --brute-force          one thread, every object asked for every ray: the plain\n"
+        << "                         search the fast one is compared with (same image)\n";
 }
 
 Options parse(int argc, char** argv) {
@@ -68,6 +77,8 @@ Options parse(int argc, char** argv) {
         else if (a == "--width") o.width = int(cli::parse_integer(a, value(), 1, rt::max_image_side));
         else if (a == "--height") o.height = int(cli::parse_integer(a, value(), 1, rt::max_image_side));
         else if (a == "--threads") o.threads = int(cli::parse_integer(a, value(), 1, 1024));
+        else if (a == "--spp") o.samples_per_pixel = int(cli::parse_integer(a, value(), 1, 65536));
+        else if (a == "--brute-force") o.brute_force = true;
         else if (a == "--scale") o.scale = cli::parse_number(a, value());
         else if (a == "--offset") o.offset = cli::parse_vector(a, value());
         else if (a == "--count") o.params.count = cli::parse_integer(a, value(), 1, 10'000'000);
@@ -77,6 +88,7 @@ Options parse(int argc, char** argv) {
         else throw std::invalid_argument("more than one scene given: '" + o.scene + "' and '" + a + "'");
     }
     if (!(o.scale > 0.0)) throw std::invalid_argument("--scale must be > 0");
+    if (o.brute_force && o.threads > 1) throw std::invalid_argument("--brute-force renders with one thread; leave out --threads");
     return o;
 }
 
@@ -138,7 +150,10 @@ int run(const Options& o, const char* program) {
 
     ProgressBar bar;
     rt::RenderOptions options;
-    options.threads = o.threads;
+    options.threads = o.brute_force ? 1 : o.threads;
+    options.accelerate = !o.brute_force;
+    options.samples_per_pixel = o.samples_per_pixel;
+    options.seed = o.params.seed;
     options.progress = [&bar](int done, int total) { bar.update(done, total); };
     rt::RenderStats stats;
     const auto start = std::chrono::steady_clock::now();

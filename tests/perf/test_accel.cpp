@@ -1,0 +1,152 @@
+// The prepared scene (core/accel.h) answers every question exactly as the
+// plain scan over the object list does: the same object, the same t, ties
+// to the object listed first. Random tests print their seed on failure.
+#include <doctest/doctest.h>
+
+#include <vector>
+
+#include "core/accel.h"
+#include "core/random.h"
+#include "core/tracer.h"
+#include "tests/perf/plain_tracer.h"
+
+using rt::Vec3;
+
+namespace {
+
+// The benchmark scene with traps for the tie rule added: every tenth object
+// twice (a second copy in another colour, hit at exactly the same t), a
+// board of boxes that touch (rays along their common faces), two planes in
+// the same place.
+rt::Scene tricky_scene(long long count, unsigned seed) {
+    rt::Scene scene = rt::test::scene_at("random", 64, 48, {.count = count, .seed = seed});
+    const std::size_t n = scene.objects.size();
+    for (std::size_t k = 1; k < n; k += 10) {
+        rt::SceneObject copy = scene.objects[k];
+        scene.add(copy);
+    }
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            scene.add(rt::Box({10.0 + i, -2.0 + j, 0.0}, {11.0 + i, -1.0 + j, 1.0}, {.color = {0, 0, 1}}));
+    scene.add(rt::Plane({0, 0, 1}, 0.0, {.color = {0, 1, 0}}));  // the same floor as the first object
+    scene.add(rt::Plane({-1, 0, 0}, 60.0));
+    return scene;
+}
+
+Vec3 random_point(rt::Random& r) { return {r.uniform(-15, 55), r.uniform(-25, 25), r.uniform(-2, 12)}; }
+
+// Rays of every kind: random, along the axes (w with zero components), and
+// starting on the faces of the touching boxes.
+std::vector<rt::Ray> random_rays(unsigned seed, int count) {
+    rt::Random r(seed);
+    std::vector<rt::Ray> rays;
+    for (int k = 0; k < count; ++k) {
+        const Vec3 v = random_point(r);
+        Vec3 w = random_point(r) - v;
+        const int kind = k % 4;
+        if (kind == 1) w = {0.0, 0.0, w.z};             // straight up or down
+        if (kind == 2) w = {w.x, 0.0, 0.0};             // along x
+        if (kind == 3) rays.push_back({{9.0, -1.0, r.uniform(0, 1)}, {1.0, 0.0, 0.0}});  // along a seam of the board
+        rays.push_back({v, w});
+    }
+    return rays;
+}
+
+}  // namespace
+
+TEST_SUITE("acceleration") {
+    TEST_CASE("the tree finds the same obstacle as the plain scan, ties included") {
+        for (const long long count : {3LL, 20LL, 400LL, 5000LL}) {
+            const unsigned seed = unsigned(count * 7 + 1);
+            CAPTURE(count);
+            CAPTURE(seed);
+            const rt::Scene scene = tricky_scene(count, seed);
+            const rt::Accel accel(scene);
+            CHECK(accel.has_tree());  // 16 board boxes and more
+            long long hits = 0;
+            for (const rt::Ray& ray : random_rays(seed, 4000)) {
+                const rt::Obstacle fast = accel.nearest(ray.v, ray.w);
+                const rt::Obstacle plain = rt::test::scan(scene, ray.v, ray.w);
+                if (fast.object != plain.object || !(fast.t == plain.t)) {
+                    CAPTURE(ray.v);
+                    CAPTURE(ray.w);
+                    FAIL_CHECK("different obstacle");
+                }
+                hits += plain ? 1 : 0;
+            }
+            CHECK(hits > 500);  // the rays do meet objects
+        }
+    }
+
+    TEST_CASE("the any-hit shadow test decides as the nearest-hit rule") {
+        const unsigned seed = 99;
+        const rt::Scene scene = tricky_scene(2000, seed);
+        const rt::Accel accel(scene);
+        rt::Random r(seed);
+        long long lit = 0, shadowed = 0;
+        for (const rt::Ray& ray : random_rays(seed, 3000)) {
+            const rt::Obstacle hit = rt::test::scan(scene, ray.v, ray.w);
+            if (!hit) continue;
+            const Vec3 p = ray.v + hit.t * ray.w;
+            const Vec3 light = r.uniform() < 0.5 ? scene.lights[r.next() % scene.lights.size()] : random_point(r);
+            const bool plain = rt::light_reaches(scene, light, p, *hit.object);  // no accel in use here
+            bool fast;
+            {
+                const rt::UseAccel use(scene, &accel);
+                fast = rt::light_reaches(scene, light, p, *hit.object);
+            }
+            CAPTURE(p);
+            CAPTURE(light);
+            CHECK(fast == plain);
+            (plain ? lit : shadowed) += 1;
+        }
+        CHECK(lit > 100);
+        CHECK(shadowed > 100);
+    }
+
+    TEST_CASE("is_nearest: only for an object of the list, only if nothing is in front") {
+        rt::Scene scene = rt::test::scene_at("example4", 64, 48);
+        const rt::Accel accel(scene);
+        CHECK_FALSE(accel.has_tree());  // three boxes: a list is faster
+        const rt::Ray ray = scene.camera.ray(24, 32);
+        const rt::Obstacle hit = rt::test::scan(scene, ray.v, ray.w);
+        REQUIRE(hit);
+        const rt::SceneObject outsider = *hit.object;  // a copy: equal, but not in the list
+        for (const rt::Accel* a : {static_cast<const rt::Accel*>(nullptr), &accel}) {
+            const rt::UseAccel use(scene, a);
+            CHECK(rt::is_nearest(scene, ray.v, ray.w, *hit.object, hit.t));
+            CHECK_FALSE(rt::is_nearest(scene, ray.v, ray.w, outsider, hit.t));
+            CHECK_FALSE(rt::is_nearest(scene, ray.v, ray.w, *hit.object, rt::inf));
+            for (const rt::SceneObject& other : scene.objects)
+                if (&other != hit.object) CHECK_FALSE(rt::is_nearest(scene, ray.v, ray.w, other, other.intersect(ray.v, ray.w)));
+        }
+    }
+
+    TEST_CASE("scaled and moved far away, the tree still agrees with the scan") {
+        for (const double scale : {1e-4, 1.0, 1e5})
+            for (const Vec3 offset : {Vec3{0, 0, 0}, Vec3{3e4, -1e4, 7}}) {
+                CAPTURE(scale);
+                CAPTURE(offset);
+                const rt::Scene scene = rt::transformed(tricky_scene(600, 5), scale, offset);
+                const rt::Accel accel(scene);
+                for (const rt::Ray& ray : random_rays(5, 1500)) {
+                    const rt::Ray moved{scale * ray.v + offset, scale * ray.w};
+                    const rt::Obstacle fast = accel.nearest(moved.v, moved.w);
+                    const rt::Obstacle plain = rt::test::scan(scene, moved.v, moved.w);
+                    CHECK(fast.object == plain.object);
+                }
+            }
+    }
+
+    TEST_CASE("a scene of planes only, or of nothing") {
+        rt::Scene scene(rt::Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * rt::pi, 16, 12));
+        const rt::Accel empty(scene);
+        CHECK_FALSE(empty.nearest({0, 0, 0}, {1, 0, 0}));
+        scene.add(rt::Plane({-1, 0, 0}, 3.0));
+        scene.add(rt::Plane({-2, 0, 0}, 6.0));
+        const rt::Accel planes(scene);
+        const rt::Obstacle hit = planes.nearest({0, 0, 0}, {1, 0, 0});
+        CHECK(hit.object == &scene.objects[0]);
+        CHECK(hit.t == 3.0);
+    }
+}
