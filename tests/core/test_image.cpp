@@ -45,7 +45,7 @@ void write_bytes(const fs::path& file, const std::vector<char>& bytes) {
 }  // namespace
 
 TEST_SUITE("image") {
-    TEST_CASE("PNG round trip: stb writes, libpng reads the same pixels") {
+    TEST_CASE("PNG round trip: the pixels written are the pixels read") {
         const fs::path dir = scratch("round-trip");
         for (auto [w, h] : {std::pair{1, 1}, std::pair{640, 480}, std::pair{3, 17}}) {
             const rt::Image image = gradient(w, h);
