@@ -21,6 +21,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(STUDENT_DIR "student" CACHE PATH
     "Folder with the student's sphere.cpp, plane.cpp, box.cpp, shading.cpp (absolute, or relative to the source folder)")
 option(RT_BUILD_TESTS "Build the test suite" ON)
+option(RT_BUILD_BENCH "Build the benchmark programs in bench/" ON)
 
 # ---- compiler settings -------------------------------------------------------
 if(MSVC)
@@ -33,19 +34,12 @@ endif()
 
 # ---- dependencies (packages, never copied sources) ----------------------------
 find_package(PNG REQUIRED)
-find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb
-          DOC "Folder holding stb_image_write.h (Debian: libstb-dev)")
-if(NOT STB_INCLUDE_DIR)
-  message(FATAL_ERROR "stb_image_write.h not found. Install stb: Debian/Ubuntu 'apt-get install libstb-dev', "
-                      "vcpkg 'vcpkg install stb', or pass -DSTB_INCLUDE_DIR=<folder holding stb_image_write.h>.")
-endif()
 
 # ---- the engine ---------------------------------------------------------------
 add_library(rt_core STATIC
-  core/accel.cpp core/bounds.cpp core/bvh.cpp core/camera.cpp core/image.cpp core/renderer.cpp
+  core/accel.cpp core/bounds.cpp core/bvh.cpp core/camera.cpp core/direction_buffer.cpp core/image.cpp core/renderer.cpp
   core/sampler.cpp core/scene.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(rt_core PRIVATE PNG::PNG)
 
 # ---- the two implementations of the exercise contract -------------------------
@@ -94,6 +88,10 @@ rt_add_render(render-reference reference)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
+endif()
+
+if(RT_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 # ---- tests --------------------------------------------------------------------
