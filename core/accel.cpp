@@ -32,26 +32,41 @@ bool before(const SceneObject* a, const SceneObject* b) { return a < b; }
 }  // namespace
 
 Accel::Accel(const Scene& scene) {
-    std::vector<Bounds> boxes;
-    for (const SceneObject& object : scene.objects) {
+    std::vector<Bounds> boxes(scene.objects.size());  // by list index; empty for planes
+    std::vector<Bounds> bounded_boxes;
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const SceneObject& object = scene.objects[k];
         if (const auto* plane = std::get_if<Plane>(&object.shape())) {
             planes_.push_back(plane);
             plane_objects_.push_back(&object);
         } else if (const std::optional<Bounds> b = bounds_of(object)) {
             bounded_.push_back(&object);
-            boxes.push_back(*b);
+            boxes[k] = *b;
+            bounded_boxes.push_back(*b);
         }
     }
-    if (bounded_.size() < min_tree_size) return;
-    const double scale = scene_scale(scene, boxes);
-    for (Bounds& b : boxes) {
+    const double scale = scene_scale(scene, bounded_boxes);
+    auto grow = [scale](Bounds& b) {
         const Vec3 s = b.size();
         b = padded(b, relative_margin * (scale + std::max({s.x, s.y, s.z})));
+    };
+    for (Bounds& b : bounded_boxes) grow(b);
+    for (Bounds& b : boxes)
+        if (!b.empty()) grow(b);
+
+    if (bounded_.size() >= min_tree_size) {
+        tree_ = Bvh(bounded_boxes);
+        std::vector<const SceneObject*> in_leaf_order(bounded_.size());
+        for (std::size_t k = 0; k < in_leaf_order.size(); ++k) in_leaf_order[k] = bounded_[tree_.items()[k]];
+        bounded_.swap(in_leaf_order);
     }
-    tree_ = Bvh(boxes);
-    std::vector<const SceneObject*> in_leaf_order(bounded_.size());
-    for (std::size_t k = 0; k < in_leaf_order.size(); ++k) in_leaf_order[k] = bounded_[tree_.items()[k]];
-    bounded_.swap(in_leaf_order);
+    if (bounded_.size() <= max_buffered_objects && scene.lights.size() <= max_buffered_lights) {
+        const std::size_t longest = has_tree() ? longest_buffer_list : scene.objects.size();
+        buffers_.reserve(1 + scene.lights.size());
+        buffers_.emplace_back(scene.camera.position(), scene, boxes, longest);
+        for (const Vec3& light : scene.lights)
+            if (buffer_at(light) == nullptr) buffers_.emplace_back(light, scene, boxes, longest);
+    }
 }
 
 Obstacle Accel::nearest(const Vec3& v, const Vec3& w) const {
@@ -60,6 +75,13 @@ Obstacle Accel::nearest(const Vec3& v, const Vec3& w) const {
         if (t < best.t || (t == best.t && best.object != nullptr && before(object, best.object)))
             best.t = t, best.object = object;
     };
+    if (const DirectionBuffer* buffer = buffer_at(v)) {
+        const DirectionBuffer::Candidates c = buffer->candidates(w);
+        if (c.known) {
+            for (auto k = c.begin; k != c.end; ++k) consider(*k, (*k)->intersect(v, w));
+            return best;
+        }
+    }
     for (std::size_t k = 0; k < planes_.size(); ++k) consider(plane_objects_[k], planes_[k]->intersect(v, w));
     if (tree_.empty()) {
         for (const SceneObject* object : bounded_) consider(object, object->intersect(v, w));
@@ -77,6 +99,14 @@ bool Accel::is_nearest(const Vec3& v, const Vec3& w, const SceneObject& self, do
     auto in_front = [&](const SceneObject* object, double t) {
         return object != &self && (t < t_self || (t == t_self && before(object, &self)));
     };
+    if (const DirectionBuffer* buffer = buffer_at(v)) {
+        const DirectionBuffer::Candidates c = buffer->candidates(w);
+        if (c.known) {
+            for (auto k = c.begin; k != c.end; ++k)
+                if (*k != &self && in_front(*k, (*k)->intersect(v, w))) return false;
+            return true;
+        }
+    }
     for (std::size_t k = 0; k < planes_.size(); ++k)
         if (in_front(plane_objects_[k], planes_[k]->intersect(v, w))) return false;
     if (tree_.empty()) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/bvh.h"
+#include "core/direction_buffer.h"
 #include "core/scene.h"
 #include "core/tracer.h"
 
@@ -27,6 +28,14 @@ public:
     // (measured with bench/kernels: the tree's box tests cost more than the
     // few intersect calls they save).
     static constexpr std::size_t min_tree_size = 8;
+
+    // Up to this many spheres and boxes, and this many lights, the camera and
+    // every light get a direction buffer (core/direction_buffer.h) for the
+    // rays that start there. With a tree, a buffer cell listing more than
+    // longest_buffer_list objects leaves its rays to the tree.
+    static constexpr std::size_t max_buffered_objects = 4096;
+    static constexpr std::size_t max_buffered_lights = 16;
+    static constexpr std::size_t longest_buffer_list = 16;
 
     explicit Accel(const Scene& scene);
     Accel(const Accel&) = delete;
@@ -41,12 +50,21 @@ public:
     bool is_nearest(const Vec3& v, const Vec3& w, const SceneObject& self, double t_self) const;
 
     bool has_tree() const { return !tree_.empty(); }
+    std::size_t buffer_count() const { return buffers_.size(); }
 
 private:
     std::vector<const Plane*> planes_;           // every plane, in list order
     std::vector<const SceneObject*> plane_objects_;
     std::vector<const SceneObject*> bounded_;    // spheres and boxes in tree (leaf) order, or list order
     Bvh tree_;                                   // empty when the list is short
+    std::vector<DirectionBuffer> buffers_;       // for the rays from the camera and from each light
+
+    // The buffer for rays starting at v, if there is one.
+    const DirectionBuffer* buffer_at(const Vec3& v) const {
+        for (const DirectionBuffer& b : buffers_)
+            if (b.origin() == v) return &b;
+        return nullptr;
+    }
 };
 
 // Makes nearest_obstacle() and is_nearest() of tracer.h use `accel` for

@@ -20,12 +20,6 @@ float round_up(double x) {
     return f;
 }
 
-// (lower_k - o_k) * inverse_k is rounded twice, 1 / w_k once: the computed t
-// is within a factor (1 +- 3u) of the exact one (u = 2^-53, pbrt's gamma(3)).
-// Widening the interval by twice that keeps the test on the safe side.
-constexpr double unit_roundoff = std::numeric_limits<double>::epsilon() * 0.5;
-constexpr double widen = 1.0 + 2.0 * (3.0 * unit_roundoff) / (1.0 - 3.0 * unit_roundoff);
-
 }  // namespace
 
 BoxRay::BoxRay(const Vec3& v, const Vec3& w) {
@@ -34,21 +28,6 @@ BoxRay::BoxRay(const Vec3& v, const Vec3& w) {
         inverse[k] = 1.0 / w[k];
         near_side[k] = std::signbit(w[k]) ? 1 : 0;
     }
-}
-
-double BoxRay::entry(const BvhNode& node, double t_max) const {
-    const float* side[2] = {node.lower, node.upper};
-    double t_enter = 0.0;  // hits count only for t > 0
-    double t_leave = t_max;
-    for (int k = 0; k < 3; ++k) {
-        const double t0 = (double(side[near_side[k]][k]) - origin[k]) * inverse[k];
-        const double t1 = (double(side[1 - near_side[k]][k]) - origin[k]) * inverse[k];
-        // Written so that a NaN (0 * inf: the ray lies in a face's plane)
-        // changes nothing: that axis then does not limit the interval.
-        if (t0 > t_enter) t_enter = t0;
-        if (t1 < t_leave) t_leave = t1;
-    }
-    return t_enter <= t_leave * widen ? t_enter / widen : inf;
 }
 
 namespace {
@@ -113,47 +92,52 @@ Split best_split(const Ref* refs, std::size_t n, const Bounds& centres) {
     return best;
 }
 
+// What build() makes of a range of refs: a leaf or an inner node, and its box.
+struct Child {
+    std::uint32_t child;  // leaf: first item; inner: node number
+    std::uint32_t count;  // leaf: item count; inner: 0
+    Bounds box;
+};
+
 class Builder {
 public:
     Builder(std::vector<Ref>& refs, std::vector<BvhNode>& nodes) : refs_(refs), nodes_(nodes) {}
 
-    std::uint32_t build(std::size_t begin, std::size_t end, int depth) {
+    Child build(std::size_t begin, std::size_t end, int depth) {
         Bounds box, centres;
         for (std::size_t k = begin; k < end; ++k) box.extend(refs_[k].box), centres.extend(refs_[k].centre);
-        const auto index = static_cast<std::uint32_t>(nodes_.size());
-        nodes_.push_back(node_of(box));
         const std::size_t n = end - begin;
+        const Child leaf{std::uint32_t(begin), std::uint32_t(n), box};
         std::size_t middle = begin;
         if (depth < cost_model_depth) {
             const Split split = n > 1 ? best_split(&refs_[begin], n, centres) : Split{};
             const double leaf_cost = double(n) * object_test_cost;
             const double split_cost = box_test_cost + object_test_cost * split.cost / box.half_area();
-            if (n <= max_leaf_size && !(split_cost < leaf_cost)) return make_leaf(index, begin, n);
+            if (n <= max_leaf_size && !(split_cost < leaf_cost)) return leaf;
             if (split.axis >= 0) middle = partition(begin, end, split, centres);
         } else if (n <= max_leaf_size) {
-            return make_leaf(index, begin, n);
+            return leaf;
         }
         if (middle == begin || middle == end) middle = begin + n / 2;  // no useful split: halve by count
-        build(begin, middle, depth + 1);
-        const std::uint32_t second = build(middle, end, depth + 1);
-        nodes_[index].index = second;
-        nodes_[index].count = 0;
-        return index;
+        const auto index = std::uint32_t(nodes_.size());
+        nodes_.emplace_back();
+        const Child a = build(begin, middle, depth + 1);
+        const Child b = build(middle, end, depth + 1);
+        set_child(nodes_[index], 0, a);
+        set_child(nodes_[index], 1, b);
+        return {index, 0, box};
+    }
+
+    static void set_child(BvhNode& node, int c, const Child& child) {
+        for (int k = 0; k < 3; ++k) {
+            node.lower[k][c] = round_down(child.box.lower[k]);
+            node.upper[k][c] = round_up(child.box.upper[k]);
+        }
+        node.child[c] = child.child;
+        node.count[c] = child.count;
     }
 
 private:
-    static BvhNode node_of(const Bounds& b) {
-        BvhNode node{};
-        for (int k = 0; k < 3; ++k) node.lower[k] = round_down(b.lower[k]), node.upper[k] = round_up(b.upper[k]);
-        return node;
-    }
-
-    std::uint32_t make_leaf(std::uint32_t index, std::size_t begin, std::size_t n) {
-        nodes_[index].index = static_cast<std::uint32_t>(begin);
-        nodes_[index].count = static_cast<std::uint32_t>(n);
-        return index;
-    }
-
     std::size_t partition(std::size_t begin, std::size_t end, const Split& split, const Bounds& centres) {
         const double low = centres.lower[split.axis];
         const double scale = bin_count / (centres.upper[split.axis] - low);
@@ -171,8 +155,14 @@ Bvh::Bvh(const std::vector<Bounds>& boxes) {
     if (boxes.empty()) return;
     std::vector<Ref> refs(boxes.size());
     for (std::size_t k = 0; k < boxes.size(); ++k) refs[k] = {boxes[k], boxes[k].centre(), std::uint32_t(k)};
-    nodes_.reserve(2 * boxes.size());
-    Builder(refs, nodes_).build(0, refs.size(), 0);
+    nodes_.reserve(boxes.size());
+    const Child root = Builder(refs, nodes_).build(0, refs.size(), 0);
+    if (root.count > 0) {
+        // All in one leaf: a root node with that leaf and an empty box, which no ray enters.
+        nodes_.emplace_back();
+        Builder::set_child(nodes_[0], 0, root);
+        Builder::set_child(nodes_[0], 1, Child{0, 0, Bounds{}});
+    }
     nodes_.shrink_to_fit();
     items_.resize(refs.size());
     for (std::size_t k = 0; k < refs.size(); ++k) items_[k] = refs[k].item;

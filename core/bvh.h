@@ -10,7 +10,10 @@
 // hit itself: the objects' own intersect() (your exercise code) does that.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -19,13 +22,15 @@
 
 namespace rt {
 
-// One node: its box in float (rounded outwards, so it still encloses all it
-// should; half the memory of double) and either two children or some items.
+// One inner node: the boxes of its two children, in float (rounded
+// outwards, so they still enclose all they should; half the memory of
+// double), axis by axis, so that both children are tested together. The
+// node fills one 64-byte cache line.
 struct BvhNode {
-    float lower[3];
-    float upper[3];
-    std::uint32_t index;  // inner node: its second child (the first is the next node); leaf: its first item
-    std::uint32_t count;  // leaf: how many items (> 0); inner node: 0
+    float lower[3][2];       // lower[axis][child]
+    float upper[3][2];       // upper[axis][child]
+    std::uint32_t child[2];  // inner child: its node number; leaf child: its first item
+    std::uint32_t count[2];  // leaf child: how many items (> 0); inner child: 0
 };
 
 // A ray v + t*w prepared for many box tests.
@@ -36,12 +41,63 @@ struct BoxRay {
 
     BoxRay(const Vec3& v, const Vec3& w);
 
-    // The t at which the ray enters the node's box, if it does so at some
-    // t in [0, t_max]; otherwise +inf. The answer errs towards "hit" and
-    // towards smaller t: rounding can make the tree visit a node in vain,
+    // For both children of the node: the t at which the ray enters the
+    // child's box, if it does so at some t in [0, t_max]; otherwise NaN (so
+    // that every comparison with it is false). The test errs towards "hit"
+    // and towards smaller t: rounding can make the tree visit a box in vain,
     // never skip one it should visit.
-    double entry(const BvhNode& node, double t_max) const;
+    void entries(const BvhNode& node, double t_max, double t[2]) const;
 };
+
+// The interval widening that makes the box test safe: (b - o) * (1/w) is
+// rounded three times, so it lies within a factor (1 +- 3u) of the exact
+// value (u = 2^-53; pbrt's gamma(3)); the test widens by twice that.
+inline constexpr double box_test_gamma3 = (3.0 * 0x1.0p-53) / (1.0 - 3.0 * 0x1.0p-53);
+inline constexpr double box_test_widening = 1.0 + 2.0 * box_test_gamma3;  // for the exit t
+inline constexpr double box_test_narrowing = 1.0 - 2.0 * box_test_gamma3;  // for the entry t (no division)
+
+#if defined(__GNUC__) || defined(__clang__)
+// Both children at once: GCC's and Clang's vector types become one SSE2
+// instruction on x86-64 and one NEON instruction on ARM64 for two doubles.
+// Other compilers take the loop below, with the same results.
+using Double2 = double __attribute__((vector_size(16)));
+
+inline void BoxRay::entries(const BvhNode& node, double t_max, double t[2]) const {
+    Double2 enter = {0.0, 0.0};  // hits count only for t > 0
+    Double2 leave = {t_max, t_max};
+    for (int k = 0; k < 3; ++k) {
+        const float* near = near_side[k] ? node.upper[k] : node.lower[k];
+        const float* far = near_side[k] ? node.lower[k] : node.upper[k];
+        const Double2 t0 = (Double2{double(near[0]), double(near[1])} - origin[k]) * inverse[k];
+        const Double2 t1 = (Double2{double(far[0]), double(far[1])} - origin[k]) * inverse[k];
+        // Written so that a NaN (0 * inf: the ray lies in a face's plane)
+        // changes nothing: that axis then does not limit the interval.
+        enter = t0 > enter ? t0 : enter;
+        leave = t1 < leave ? t1 : leave;
+    }
+    for (int c = 0; c < 2; ++c)
+        t[c] = enter[c] <= leave[c] * box_test_widening ? enter[c] * box_test_narrowing
+                                                        : std::numeric_limits<double>::quiet_NaN();
+}
+#else
+inline void BoxRay::entries(const BvhNode& node, double t_max, double t[2]) const {
+    double enter[2] = {0.0, 0.0};
+    double leave[2] = {t_max, t_max};
+    for (int k = 0; k < 3; ++k) {
+        const float* near = near_side[k] ? node.upper[k] : node.lower[k];
+        const float* far = near_side[k] ? node.lower[k] : node.upper[k];
+        for (int c = 0; c < 2; ++c) {
+            const double t0 = (double(near[c]) - origin[k]) * inverse[k];
+            const double t1 = (double(far[c]) - origin[k]) * inverse[k];
+            enter[c] = t0 > enter[c] ? t0 : enter[c];
+            leave[c] = t1 < leave[c] ? t1 : leave[c];
+        }
+    }
+    for (int c = 0; c < 2; ++c)
+        t[c] = enter[c] <= leave[c] * box_test_widening ? enter[c] * box_test_narrowing
+                                                        : std::numeric_limits<double>::quiet_NaN();
+}
+#endif
 
 class Bvh {
 public:
@@ -81,22 +137,26 @@ bool Bvh::traverse(const BoxRay& ray, const double& t_max, Leaf&& leaf) const {
     };
     Pending stack[max_depth];
     int top = 0;
-    std::uint32_t node = 0;
-    if (ray.entry(nodes_[0], t_max) == inf) return false;
+    std::uint32_t node = 0;  // the root's box is its children's boxes
     for (;;) {
         const BvhNode& n = nodes_[node];
-        if (n.count > 0) {
-            if (leaf(n.index, n.count)) return true;
-        } else {
-            std::uint32_t near = node + 1, far = n.index;
-            double t_near = ray.entry(nodes_[near], t_max), t_far = ray.entry(nodes_[far], t_max);
-            if (t_far < t_near) std::swap(near, far), std::swap(t_near, t_far);
-            if (t_near != inf) {
-                if (t_far != inf) stack[top++] = {far, t_far};
-                node = near;
-                continue;
+        double t[2];
+        ray.entries(n, t_max, t);
+        const int first = t[1] < t[0] ? 1 : 0;  // the nearer child first
+        bool descend = false;
+        for (int k = 0; k < 2; ++k) {
+            const int c = k == 0 ? first : 1 - first;
+            if (!(t[c] <= t_max)) continue;  // missed, or farther than a hit found meanwhile
+            if (n.count[c] > 0) {
+                if (leaf(n.child[c], n.count[c])) return true;
+            } else if (!descend) {
+                descend = true;
+                node = n.child[c];
+            } else {
+                stack[top++] = {n.child[c], t[c]};
             }
         }
+        if (descend) continue;
         // Take the next node put aside, unless a nearer hit has been found since.
         for (;;) {
             if (top == 0) return false;
