@@ -77,7 +77,7 @@ void BM_nearest_random(benchmark::State& state) {
 }
 BENCHMARK(BM_nearest_main)->Arg(0)->Arg(1);
 BENCHMARK(BM_nearest_example5)->Arg(0)->Arg(1);
-BENCHMARK(BM_nearest_random)->Args({0, 10})->Args({1, 10})->Args({0, 1000})->Args({1, 1000})->Args({1, 100000});
+BENCHMARK(BM_nearest_random)->Args({0, 10})->Args({1, 10})->Args({0, 1000})->Args({1, 1000})->Args({1, 100000})->Args({1, 1000000});
 
 // Shadow rays from the lights to the points the camera sees: range(0)
 // 0 = the nearest-hit rule with the plain scan, 1 = the any-hit test.

@@ -32,41 +32,49 @@ bool before(const SceneObject* a, const SceneObject* b) { return a < b; }
 }  // namespace
 
 Accel::Accel(const Scene& scene) {
-    std::vector<Bounds> boxes(scene.objects.size());  // by list index; empty for planes
-    std::vector<Bounds> bounded_boxes;
-    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
-        const SceneObject& object = scene.objects[k];
+    std::vector<Bounds> boxes;  // of bounded_, in list order
+    for (const SceneObject& object : scene.objects) {
         if (const auto* plane = std::get_if<Plane>(&object.shape())) {
             planes_.push_back(plane);
             plane_objects_.push_back(&object);
         } else if (const std::optional<Bounds> b = bounds_of(object)) {
             bounded_.push_back(&object);
-            boxes[k] = *b;
-            bounded_boxes.push_back(*b);
+            boxes.push_back(*b);
         }
     }
-    const double scale = scene_scale(scene, bounded_boxes);
-    auto grow = [scale](Bounds& b) {
+    const double scale = scene_scale(scene, boxes);
+    for (Bounds& b : boxes) {
         const Vec3 s = b.size();
         b = padded(b, relative_margin * (scale + std::max({s.x, s.y, s.z})));
-    };
-    for (Bounds& b : bounded_boxes) grow(b);
-    for (Bounds& b : boxes)
-        if (!b.empty()) grow(b);
+    }
+    if (bounded_.size() <= max_buffered_objects && scene.lights.size() <= max_buffered_lights)
+        make_buffers(scene, boxes);
+    if (bounded_.size() >= min_tree_size) make_tree(boxes);
+}
 
-    if (bounded_.size() >= min_tree_size) {
-        tree_ = Bvh(bounded_boxes);
-        std::vector<const SceneObject*> in_leaf_order(bounded_.size());
-        for (std::size_t k = 0; k < in_leaf_order.size(); ++k) in_leaf_order[k] = bounded_[tree_.items()[k]];
-        bounded_.swap(in_leaf_order);
+void Accel::make_buffers(const Scene& scene, const std::vector<Bounds>& boxes) {
+    std::vector<Bounds> by_index(scene.objects.size());  // empty for planes
+    for (std::size_t k = 0; k < bounded_.size(); ++k) by_index[std::size_t(bounded_[k] - scene.objects.data())] = boxes[k];
+    const std::size_t longest = bounded_.size() >= min_tree_size ? longest_buffer_list : scene.objects.size();
+    buffers_.reserve(1 + scene.lights.size());
+    buffers_.emplace_back(scene.camera.position(), scene, by_index, longest);
+    for (const Vec3& light : scene.lights)
+        if (buffer_at(light) == nullptr) buffers_.emplace_back(light, scene, by_index, longest);
+}
+
+void Accel::make_tree(const std::vector<Bounds>& boxes) {
+    tree_ = Bvh(boxes);
+    // Copies of the objects in leaf order: the objects a ray asks one after
+    // the other then lie side by side in memory (a large scene's list is
+    // far bigger than the processor's caches). A copy answers intersect()
+    // exactly as the original; the original's address is the answer.
+    leaf_objects_.reserve(bounded_.size());
+    std::vector<const SceneObject*> originals(bounded_.size());
+    for (std::size_t k = 0; k < bounded_.size(); ++k) {
+        originals[k] = bounded_[tree_.items()[k]];
+        leaf_objects_.push_back(*originals[k]);
     }
-    if (bounded_.size() <= max_buffered_objects && scene.lights.size() <= max_buffered_lights) {
-        const std::size_t longest = has_tree() ? longest_buffer_list : scene.objects.size();
-        buffers_.reserve(1 + scene.lights.size());
-        buffers_.emplace_back(scene.camera.position(), scene, boxes, longest);
-        for (const Vec3& light : scene.lights)
-            if (buffer_at(light) == nullptr) buffers_.emplace_back(light, scene, boxes, longest);
-    }
+    bounded_.swap(originals);
 }
 
 Obstacle Accel::nearest(const Vec3& v, const Vec3& w) const {
@@ -88,7 +96,10 @@ Obstacle Accel::nearest(const Vec3& v, const Vec3& w) const {
         return best;
     }
     tree_.traverse(BoxRay(v, w), best.t, [&](std::uint32_t first, std::uint32_t count) {
-        for (std::uint32_t k = first; k < first + count; ++k) consider(bounded_[k], bounded_[k]->intersect(v, w));
+        for (std::uint32_t k = first; k < first + count; ++k) {
+            const double t = leaf_objects_[k].intersect(v, w);
+            if (t <= best.t) consider(bounded_[k], t);
+        }
         return false;  // look on: a nearer object may follow
     });
     return best;
@@ -116,7 +127,7 @@ bool Accel::is_nearest(const Vec3& v, const Vec3& w, const SceneObject& self, do
     }
     const bool blocked = tree_.traverse(BoxRay(v, w), t_self, [&](std::uint32_t first, std::uint32_t count) {
         for (std::uint32_t k = first; k < first + count; ++k)
-            if (bounded_[k] != &self && in_front(bounded_[k], bounded_[k]->intersect(v, w))) return true;
+            if (bounded_[k] != &self && in_front(bounded_[k], leaf_objects_[k].intersect(v, w))) return true;
         return false;
     });
     return !blocked;

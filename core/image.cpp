@@ -39,7 +39,12 @@ namespace {
 // reports errors in png.message, without longjmp). PNG_IMAGE_FLAG_FAST: no
 // row filters and light compression, several times faster than the default
 // for files only a little larger; a 1920 x 1440 render is written in ~20 ms.
-std::vector<unsigned char> encode_png(const Image& image) {
+struct PngBytes {
+    std::unique_ptr<unsigned char[]> data;  // not zero-filled: libpng writes it
+    std::size_t size = 0;
+};
+
+PngBytes encode_png(const Image& image) {
     png_image png{};
     png.version = PNG_IMAGE_VERSION;
     png.width = png_uint_32(image.width);
@@ -47,11 +52,11 @@ std::vector<unsigned char> encode_png(const Image& image) {
     png.format = PNG_FORMAT_RGB;
     png.flags = PNG_IMAGE_FLAG_FAST;
     png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);  // enough for any pixels: one pass
-    std::vector<unsigned char> bytes(size);
-    const int ok = png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgb.data(), image.width * 3, nullptr);
+    PngBytes bytes{std::unique_ptr<unsigned char[]>(new unsigned char[size]), 0};
+    const int ok = png_image_write_to_memory(&png, bytes.data.get(), &size, 0, image.rgb.data(), image.width * 3, nullptr);
     png_image_free(&png);
     if (!ok) throw ImageError(std::string("encoding the PNG data failed (libpng: ") + png.message + ")");
-    bytes.resize(size);
+    bytes.size = size;
     return bytes;
 }
 
@@ -77,12 +82,12 @@ void write_png(const std::string& path, const Image& image) {
     if (image.width < 1 || image.height < 1 || image.rgb.size() != std::size_t(image.width) * image.height * 3)
         throw ImageError("write_png: the image is empty or its pixel buffer has the wrong size");
     if (std::filesystem::is_directory(path)) throw ImageError("cannot write '" + path + "': it is a folder");
-    const std::vector<unsigned char> bytes = encode_png(image);
+    const PngBytes bytes = encode_png(image);
     const std::string temporary = temporary_name_for(path);
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         if (!out) throw ImageError("cannot write '" + path + "': the folder does not exist or is not writable");
-        out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+        out.write(reinterpret_cast<const char*>(bytes.data.get()), std::streamsize(bytes.size));
         out.close();
         if (!out) {
             std::remove(temporary.c_str());

@@ -30,6 +30,8 @@ rt::Scene tricky_scene(long long count, unsigned seed) {
             scene.add(rt::Box({10.0 + i, -2.0 + j, 0.0}, {11.0 + i, -1.0 + j, 1.0}, {.color = {0, 0, 1}}));
     scene.add(rt::Plane({0, 0, 1}, 0.0, {.color = {0, 1, 0}}));  // the same floor as the first object
     scene.add(rt::Plane({-1, 0, 0}, 60.0));
+    scene.add(rt::Plane({-1.0, 0.37, 0.21}, 70.0));  // tilted: not along a cube face
+    scene.add(rt::Plane({0.3, -0.45, -1.0}, 14.0));  // a tilted ceiling
     return scene;
 }
 
@@ -136,6 +138,50 @@ TEST_SUITE("acceleration") {
                     CHECK(fast.object == plain.object);
                 }
             }
+    }
+
+    TEST_CASE("direction buffers: rays from the camera and the lights in every direction") {
+        // Directions of every kind: random, along the axes, on the edges and
+        // corners between two or three cube faces (|w_a| == |w_b|).
+        std::vector<Vec3> directions;
+        rt::Random r(17);
+        for (int k = 0; k < 3000; ++k) directions.push_back({r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1)});
+        for (const double a : {-1.0, 0.0, 1.0})
+            for (const double b : {-1.0, 0.0, 1.0})
+                for (const double c : {-1.0, -0.5, 0.0, 1.0}) directions.push_back({a, b, c});
+        for (const long long count : {40LL, 3000LL}) {
+            CAPTURE(count);
+            rt::Scene scene = tricky_scene(count, 23);
+            // A light inside a box, one on the floor plane, the camera inside a sphere's box.
+            scene.add_light({10.5, -1.5, 0.5});
+            scene.add_light({3.0, 4.0, 0.0});
+            scene.add(rt::Sphere(scene.camera.position() + Vec3{0.5, 0.0, 0.0}, 0.75));
+            // Rays that graze a plane: they meet it far away, at a shallow angle.
+            for (const rt::SceneObject& o : scene.objects)
+                if (const auto* plane = std::get_if<rt::Plane>(&o.shape()))
+                    for (const double eps : {1e-2, 1e-4, 1e-7})
+                        for (int k = 0; k < 20; ++k) {
+                            const Vec3 n = rt::normalize(plane->n);
+                            const Vec3 t = rt::normalize(rt::cross(n, {r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1)}));
+                            directions.push_back(t - eps * n);
+                        }
+            const rt::Accel accel(scene);
+            REQUIRE(accel.buffer_count() == 1 + scene.lights.size());
+            std::vector<Vec3> origins = scene.lights;
+            origins.push_back(scene.camera.position());
+            for (const Vec3& v : origins)
+                for (const Vec3& w : directions) {
+                    const rt::Obstacle fast = accel.nearest(v, w);
+                    const rt::Obstacle plain = rt::test::scan(scene, v, w);
+                    CAPTURE(v);
+                    CAPTURE(w);
+                    CHECK(fast.object == plain.object);
+                    if (!plain) continue;
+                    CHECK(accel.is_nearest(v, w, *plain.object, plain.t));
+                    const rt::SceneObject& other = scene.objects[r.next() % scene.objects.size()];
+                    if (&other != plain.object) CHECK_FALSE(accel.is_nearest(v, w, other, other.intersect(v, w)));
+                }
+        }
     }
 
     TEST_CASE("a scene of planes only, or of nothing") {
