@@ -58,10 +58,12 @@ private:
     std::vector<const SceneObject*> bounded_;    // spheres and boxes in tree (leaf) order, or list order
     std::vector<SceneObject> leaf_objects_;      // with a tree: copies of bounded_, side by side
     Bvh tree_;                                   // empty when the list is short
+    std::vector<BvhNode> list_boxes_;            // without a tree: the boxes of bounded_, two per node
     std::vector<DirectionBuffer> buffers_;       // for the rays from the camera and from each light
 
     void make_buffers(const Scene& scene, const std::vector<Bounds>& boxes);
     void make_tree(const std::vector<Bounds>& boxes);
+    void make_list_boxes(const std::vector<Bounds>& boxes);
 
     // The buffer for rays starting at v, if there is one.
     const DirectionBuffer* buffer_at(const Vec3& v) const {

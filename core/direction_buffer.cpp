@@ -30,10 +30,11 @@ void ratio_range(double lo_a, double hi_a, double lo_b, double hi_b, double& low
 
 }  // namespace
 
-void DirectionBuffer::add_box(const Bounds& box, std::vector<std::vector<std::uint32_t>>& cells, std::uint32_t k) const {
+template <class Cell>
+void DirectionBuffer::box_cells(const Bounds& box, Cell&& cell) const {
     const Vec3 lo = box.lower - origin_, hi = box.upper - origin_;
     if (!is_finite(lo) || !is_finite(hi)) {  // out of double's range: in every cell, to be safe
-        for (auto& cell : cells) cell.push_back(k);
+        for (std::size_t c = 0; c < std::size_t(6 * R * R); ++c) cell(c);
         return;
     }
     for (int face = 0; face < 6; ++face) {
@@ -49,11 +50,12 @@ void DirectionBuffer::add_box(const Bounds& box, std::vector<std::vector<std::ui
         const int i0 = cell_of(std::max(u0, -1.0)), i1 = cell_of(std::min(u1, 1.0));
         const int j0 = cell_of(std::max(v0, -1.0)), j1 = cell_of(std::min(v1, 1.0));
         for (int i = i0; i <= i1; ++i)
-            for (int j = j0; j <= j1; ++j) cells[std::size_t((face * R + i) * R + j)].push_back(k);
+            for (int j = j0; j <= j1; ++j) cell(std::size_t((face * R + i) * R + j));
     }
 }
 
-void DirectionBuffer::add_plane(const Plane& plane, std::vector<std::vector<std::uint32_t>>& cells, std::uint32_t k) const {
+template <class Cell>
+void DirectionBuffer::plane_cells(const Plane& plane, Cell&& cell) const {
     // A ray from the origin meets the plane only if the origin lies on the
     // side n points to, and only in directions w with n·w < 0.
     const double side = dot(plane.n, origin_) + plane.d;
@@ -63,43 +65,47 @@ void DirectionBuffer::add_plane(const Plane& plane, std::vector<std::vector<std:
     for (int face = 0; face < 6; ++face) {
         const int a = face / 2, b = axis_b(a), c = axis_c(a);
         const double s = face % 2 == 0 ? 1.0 : -1.0;
-        for (int i = 0; i < R; ++i)
+        // The cell's rays are the positive combinations of its four corner
+        // directions (s, u, v) in face coordinates, so n·w < 0 somewhere in
+        // the cell iff at some corner; n·(s, u, v) = s n_a + u n_b + v n_c
+        // is smallest at the corner where each of the two terms is.
+        for (int i = 0; i < R; ++i) {
+            const double u0 = -1.0 + 2.0 * i / R, u1 = -1.0 + 2.0 * (i + 1) / R;
+            const double row = s * plane.n[a] + std::min(u0 * plane.n[b], u1 * plane.n[b]);
             for (int j = 0; j < R; ++j) {
-                // The cell's rays are the positive combinations of its four
-                // corner directions: n·w < 0 somewhere iff at some corner.
-                double lowest = inf;
-                for (int di = 0; di <= 1; ++di)
-                    for (int dj = 0; dj <= 1; ++dj) {
-                        Vec3 corner;
-                        corner[a] = s;
-                        corner[b] = -1.0 + 2.0 * (i + di) / R;
-                        corner[c] = -1.0 + 2.0 * (j + dj) / R;
-                        lowest = std::min(lowest, dot(plane.n, corner));
-                    }
-                if (lowest < margin) cells[std::size_t((face * R + i) * R + j)].push_back(k);
+                const double v0 = -1.0 + 2.0 * j / R, v1 = -1.0 + 2.0 * (j + 1) / R;
+                if (row + std::min(v0 * plane.n[c], v1 * plane.n[c]) < margin) cell(std::size_t((face * R + i) * R + j));
             }
+        }
     }
 }
 
 DirectionBuffer::DirectionBuffer(const Vec3& origin, const Scene& scene, const std::vector<Bounds>& boxes,
                                  std::size_t longest_list)
     : origin_(origin) {
-    std::vector<std::vector<std::uint32_t>> cells(std::size_t(6 * R * R));
-    for (std::uint32_t k = 0; k < scene.objects.size(); ++k) {  // in list order
-        if (const auto* plane = std::get_if<Plane>(&scene.objects[k].shape())) add_plane(*plane, cells, k);
-        else add_box(boxes[k], cells, k);
-    }
-    first_.reserve(cells.size() + 1);
-    too_long_.assign(cells.size(), 0);
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-        first_.push_back(std::uint32_t(entries_.size()));
-        if (cells[c].size() > longest_list) {
-            too_long_[c] = 1;
-            continue;
+    // Two passes over the objects, in list order: count each cell's
+    // objects, then write them into one array (no allocation per cell).
+    auto for_each_object = [&](auto&& visit) {
+        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+            auto cell = [&](std::size_t c) { visit(c, k); };
+            if (const auto* plane = std::get_if<Plane>(&scene.objects[k].shape())) plane_cells(*plane, cell);
+            else box_cells(boxes[k], cell);
         }
-        for (const std::uint32_t k : cells[c]) entries_.push_back(&scene.objects[k]);
+    };
+    const std::size_t cells = std::size_t(6 * R * R);
+    std::vector<std::uint32_t> count(cells, 0);
+    for_each_object([&](std::size_t c, std::size_t) { ++count[c]; });
+    too_long_.assign(cells, 0);
+    first_.assign(cells + 1, 0);
+    for (std::size_t c = 0; c < cells; ++c) {
+        if (count[c] > longest_list) too_long_[c] = 1, count[c] = 0;
+        first_[c + 1] = first_[c] + count[c];
     }
-    first_.push_back(std::uint32_t(entries_.size()));
+    entries_.resize(first_[cells]);
+    std::vector<std::uint32_t> next(first_.begin(), first_.end() - 1);
+    for_each_object([&](std::size_t c, std::size_t k) {
+        if (!too_long_[c]) entries_[next[c]++] = &scene.objects[k];
+    });
 }
 
 DirectionBuffer::Candidates DirectionBuffer::candidates(const Vec3& w) const {

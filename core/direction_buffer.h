@@ -24,7 +24,7 @@ namespace rt {
 
 class DirectionBuffer {
 public:
-    static constexpr int resolution = 64;  // cells along each edge of a cube face
+    static constexpr int resolution = 32;  // cells along each edge of a cube face
 
     // The objects that may be hit, in list order.
     struct Candidates {
@@ -49,8 +49,11 @@ private:
         return k < 0 ? 0 : (k >= resolution ? resolution - 1 : k);
     }
 
-    void add_box(const Bounds& box, std::vector<std::vector<std::uint32_t>>& cells, std::uint32_t k) const;
-    void add_plane(const Plane& plane, std::vector<std::vector<std::uint32_t>>& cells, std::uint32_t k) const;
+    // Calls cell(c) for every cell whose rays may meet the box, or the plane.
+    template <class Cell>
+    void box_cells(const Bounds& box, Cell&& cell) const;
+    template <class Cell>
+    void plane_cells(const Plane& plane, Cell&& cell) const;
 
     Vec3 origin_;
     std::vector<std::uint32_t> first_;          // cell c lists entries_[first_[c] .. first_[c+1])

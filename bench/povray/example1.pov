@@ -1,0 +1,15 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 6 ambient_light rgb <1, 1, 1> }
+camera {
+  perspective
+  location <-1, 0, 1>
+  sky <0, 0, 1>
+  up <0, 0, 1>
+  right <-image_width / image_height, 0, 0>
+  angle 45
+  look_at <0, 0, 1>
+}
+sphere { <5, 0, 1>, 1
+  pigment { color rgb <1, 0, 0> }
+  finish { ambient 1 diffuse 0 specular 0 phong 0 }
+}
