@@ -90,12 +90,13 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
 endif()
 
-if(RT_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
-
 # ---- tests --------------------------------------------------------------------
 if(RT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# ---- benchmarks (bench/README.md; only smoke tests in CTest) --------------------
+if(RT_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <thread>
 
 namespace rt {
 
@@ -148,7 +150,9 @@ struct Child {
 
 class Builder {
 public:
-    Builder(std::vector<Ref>& refs, std::vector<BvhNode>& nodes) : refs_(refs), nodes_(nodes) {}
+    // parallel_depth: up to this depth the two halves are built on two threads.
+    Builder(std::vector<Ref>& refs, std::vector<BvhNode>& nodes, int parallel_depth)
+        : refs_(refs), nodes_(nodes), parallel_depth_(parallel_depth) {}
 
     Child build(std::size_t begin, const Group& group, int depth) {
         const std::size_t n = group.count, end = begin + n;
@@ -177,8 +181,27 @@ public:
         }
         const auto index = std::uint32_t(nodes_.size());
         nodes_.emplace_back();
-        const Child a = build(begin, left, depth + 1);
-        const Child b = build(middle, right, depth + 1);
+        Child a, b;
+        if (depth < parallel_depth_ && n >= parallel_size) {
+            // The two halves own disjoint ranges of refs: build the first on
+            // another thread into nodes of its own, then append those. The
+            // tree is the same as without threads.
+            std::vector<BvhNode> first_nodes;
+            first_nodes.reserve(middle - begin);
+            Builder first(refs_, first_nodes, parallel_depth_);
+            auto task = std::async(std::launch::async, [&] { return first.build(begin, left, depth + 1); });
+            b = build(middle, right, depth + 1);
+            a = task.get();
+            const auto offset = std::uint32_t(nodes_.size());
+            for (BvhNode& node : first_nodes)
+                for (int c = 0; c < 2; ++c)
+                    if (node.count[c] == 0) node.child[c] += offset;
+            if (a.count == 0) a.child += offset;
+            nodes_.insert(nodes_.end(), first_nodes.begin(), first_nodes.end());
+        } else {
+            a = build(begin, left, depth + 1);
+            b = build(middle, right, depth + 1);
+        }
         set_child(nodes_[index], 0, a);
         set_child(nodes_[index], 1, b);
         return {index, 0, group.box};
@@ -191,9 +214,20 @@ public:
     }
 
 private:
+    static constexpr std::size_t parallel_size = 1 << 16;  // smaller groups: a thread costs more than it saves
+
     std::vector<Ref>& refs_;
     std::vector<BvhNode>& nodes_;
+    int parallel_depth_;
 };
+
+// 2^depth threads for the processor's cores (at most 8).
+int parallel_depth() {
+    const unsigned cores = std::thread::hardware_concurrency();
+    int depth = 0;
+    while (depth < 3 && (2u << depth) <= cores) ++depth;
+    return depth;
+}
 
 }  // namespace
 
@@ -208,7 +242,7 @@ Bvh::Bvh(const std::vector<Bounds>& boxes) {
         all.add(refs[k]);
     }
     nodes_.reserve(boxes.size());
-    const Child root = Builder(refs, nodes_).build(0, all, 0);
+    const Child root = Builder(refs, nodes_, parallel_depth()).build(0, all, 0);
     if (root.count > 0) {
         // All in one leaf: a root node with that leaf and an empty box, which no ray enters.
         nodes_.emplace_back();

@@ -80,6 +80,14 @@ TEST_SUITE("acceleration") {
         }
     }
 
+    TEST_CASE("a tree large enough to be built on several threads agrees with the scan") {
+        const rt::Scene scene = rt::test::scene_at("random", 64, 48, {.count = 140000, .seed = 8});
+        const rt::Accel accel(scene);
+        for (const rt::Ray& ray : random_rays(8, 150)) {
+            CHECK(accel.nearest(ray.v, ray.w).object == rt::test::scan(scene, ray.v, ray.w).object);
+        }
+    }
+
     TEST_CASE("the any-hit shadow test decides as the nearest-hit rule") {
         const unsigned seed = 99;
         const rt::Scene scene = tricky_scene(2000, seed);
