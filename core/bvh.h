@@ -56,30 +56,9 @@ inline constexpr double box_test_gamma3 = (3.0 * 0x1.0p-53) / (1.0 - 3.0 * 0x1.0
 inline constexpr double box_test_widening = 1.0 + 2.0 * box_test_gamma3;  // for the exit t
 inline constexpr double box_test_narrowing = 1.0 - 2.0 * box_test_gamma3;  // for the entry t (no division)
 
-#if defined(__GNUC__) || defined(__clang__)
-// Both children at once: GCC's and Clang's vector types become one SSE2
-// instruction on x86-64 and one NEON instruction on ARM64 for two doubles.
-// Other compilers take the loop below, with the same results.
-using Double2 = double __attribute__((vector_size(16)));
-
-inline void BoxRay::entries(const BvhNode& node, double t_max, double t[2]) const {
-    Double2 enter = {0.0, 0.0};  // hits count only for t > 0
-    Double2 leave = {t_max, t_max};
-    for (int k = 0; k < 3; ++k) {
-        const float* near = near_side[k] ? node.upper[k] : node.lower[k];
-        const float* far = near_side[k] ? node.lower[k] : node.upper[k];
-        const Double2 t0 = (Double2{double(near[0]), double(near[1])} - origin[k]) * inverse[k];
-        const Double2 t1 = (Double2{double(far[0]), double(far[1])} - origin[k]) * inverse[k];
-        // Written so that a NaN (0 * inf: the ray lies in a face's plane)
-        // changes nothing: that axis then does not limit the interval.
-        enter = t0 > enter ? t0 : enter;
-        leave = t1 < leave ? t1 : leave;
-    }
-    for (int c = 0; c < 2; ++c)
-        t[c] = enter[c] <= leave[c] * box_test_widening ? enter[c] * box_test_narrowing
-                                                        : std::numeric_limits<double>::quiet_NaN();
-}
-#else
+// Plain scalar code: a version with GCC/Clang vector types (both children in
+// one SSE2/NEON instruction) measured no faster (bench/kernels, example5:
+// 93 ns against 90 ns per camera ray), so the simpler code stays.
 inline void BoxRay::entries(const BvhNode& node, double t_max, double t[2]) const {
     double enter[2] = {0.0, 0.0};
     double leave[2] = {t_max, t_max};
@@ -89,6 +68,8 @@ inline void BoxRay::entries(const BvhNode& node, double t_max, double t[2]) cons
         for (int c = 0; c < 2; ++c) {
             const double t0 = (double(near[c]) - origin[k]) * inverse[k];
             const double t1 = (double(far[c]) - origin[k]) * inverse[k];
+            // Written so that a NaN (0 * inf: the ray lies in a face's plane)
+            // changes nothing: that axis then does not limit the interval.
             enter[c] = t0 > enter[c] ? t0 : enter[c];
             leave[c] = t1 < leave[c] ? t1 : leave[c];
         }
@@ -97,7 +78,6 @@ inline void BoxRay::entries(const BvhNode& node, double t_max, double t[2]) cons
         t[c] = enter[c] <= leave[c] * box_test_widening ? enter[c] * box_test_narrowing
                                                         : std::numeric_limits<double>::quiet_NaN();
 }
-#endif
 
 class Bvh {
 public:
