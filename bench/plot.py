@@ -37,9 +37,13 @@ def time_error():
             t, e = float(r["seconds"]), max(float(r["rmse"]), 1e-2)
             points.append((t, e, r["config"]))
             ax.scatter(t, e, marker=MARKERS[r["path"]], color=COLOURS[r["path"]], s=36, zorder=3)
-            ax.annotate(r["config"].replace("bench ", "").replace("fast ", ""), (t, e), fontsize=7,
-                        xytext=(3, 3), textcoords="offset points")
         front = pareto(points)
+        # Labels for the front and for the two paths the table compares; the
+        # rest are told apart by marker and listed in tradeoff.csv.
+        for t, e, name in points:
+            if (t, e, name) in front or name in ("brute force", "fast 1 spp"):
+                ax.annotate(name.replace("bench ", "").replace("fast ", ""), (t, e), fontsize=7,
+                            xytext=(4, 4), textcoords="offset points")
         ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="black", lw=1.2, zorder=2,
                 label="Pareto front")
         ax.scatter([p[0] for p in front], [p[1] for p in front], facecolors="none", edgecolors="black", s=110, zorder=4)
