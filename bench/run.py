@@ -34,18 +34,24 @@ def run(cmd, **kw):
 
 
 def hyperfine(cmd, runs, warmup=1):
-    """Median wall time of the whole process, in seconds."""
+    """Median wall time of the whole process, in seconds (runs that failed are left out)."""
     with tempfile.NamedTemporaryFile(suffix=".json") as out:
-        run(["hyperfine", "-N", "--warmup", str(warmup), "--runs", str(runs), "--export-json", out.name, cmd])
+        run(["hyperfine", "-N", "-i", "--warmup", str(warmup), "--runs", str(runs), "--export-json", out.name, cmd])
         result = json.load(open(out.name))["results"][0]
-    return statistics.median(result["times"])
+    times = [t for t, code in zip(result["times"], result.get("exit_codes", [0] * len(result["times"]))) if code == 0]
+    if not times:
+        raise RuntimeError("every run of '%s' failed" % cmd)
+    return statistics.median(times)
 
 
 def peak_memory_mb(cmd):
-    """Maximum resident set size of one run, from /usr/bin/time -v."""
-    proc = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True, check=True)
-    kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr).group(1))
-    return kb / 1024.0
+    """Maximum resident set size of one (successful) run, from /usr/bin/time -v."""
+    for _ in range(5):
+        proc = subprocess.run(["/usr/bin/time", "-v"] + cmd, capture_output=True, text=True)
+        if proc.returncode == 0:
+            kb = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", proc.stderr).group(1))
+            return kb / 1024.0
+    raise RuntimeError("'%s' keeps failing: %s" % (" ".join(cmd), proc.stderr[-2000:]))
 
 
 def povray_cmd(pov, out, w, h):
@@ -54,12 +60,20 @@ def povray_cmd(pov, out, w, h):
 
 def povray_trace_seconds(cmd, runs, warmup=1):
     """Median of POV-Ray's own trace time (from its statistics), after warm-up runs."""
-    times = []
-    for k in range(warmup + runs):
-        proc = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    times, failures = [], 0
+    while len(times) < runs:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
         m = re.search(r"Trace Time:.*\(([\d.]+) seconds\)", proc.stdout + proc.stderr)
-        if k >= warmup:
-            times.append(float(m.group(1)))
+        if proc.returncode != 0 or not m:
+            # POV-Ray 3.7 now and then exits with 1 on this machine; try again.
+            failures += 1
+            if failures > 5:
+                raise RuntimeError("POV-Ray keeps failing: " + (proc.stdout + proc.stderr)[-2000:])
+            continue
+        if warmup > 0:
+            warmup -= 1
+            continue
+        times.append(float(m.group(1)))
     return statistics.median(times)
 
 

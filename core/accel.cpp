@@ -47,24 +47,10 @@ Accel::Accel(const Scene& scene) {
         const Vec3 s = b.size();
         b = padded(b, relative_margin * (scale + std::max({s.x, s.y, s.z})));
     }
-    if (bounded_.size() <= max_buffered_objects && scene.lights.size() <= max_buffered_lights)
+    if (scene.objects.size() >= min_buffered_objects && bounded_.size() <= max_buffered_objects &&
+        scene.lights.size() <= max_buffered_lights)
         make_buffers(scene, boxes);
     if (bounded_.size() >= min_tree_size) make_tree(boxes);
-    else make_list_boxes(boxes);
-}
-
-void Accel::make_list_boxes(const std::vector<Bounds>& boxes) {
-    // Two objects per BvhNode: one box test answers for both.
-    list_boxes_.assign((boxes.size() + 1) / 2, BvhNode{});
-    for (std::size_t k = 0; k < 2 * list_boxes_.size(); ++k) {
-        BvhNode& pair = list_boxes_[k / 2];
-        const int c = int(k % 2);
-        for (int a = 0; a < 3; ++a) {
-            // An empty box (no object) that no ray enters, or the object's box in float.
-            pair.lower[a][c] = k < boxes.size() ? std::nextafter(float(boxes[k].lower[a]), -INFINITY) : INFINITY;
-            pair.upper[a][c] = k < boxes.size() ? std::nextafter(float(boxes[k].upper[a]), INFINITY) : -INFINITY;
-        }
-    }
 }
 
 void Accel::make_buffers(const Scene& scene, const std::vector<Bounds>& boxes) {
@@ -107,13 +93,7 @@ Obstacle Accel::nearest(const Vec3& v, const Vec3& w) const {
     }
     for (std::size_t k = 0; k < planes_.size(); ++k) consider(plane_objects_[k], planes_[k]->intersect(v, w));
     if (tree_.empty()) {
-        const BoxRay ray(v, w);
-        for (std::size_t k = 0; k < list_boxes_.size(); ++k) {
-            double t[2];
-            ray.entries(list_boxes_[k], best.t, t);
-            for (int c = 0; c < 2; ++c)
-                if (t[c] <= best.t) consider(bounded_[2 * k + c], bounded_[2 * k + c]->intersect(v, w));
-        }
+        for (const SceneObject* object : bounded_) consider(object, object->intersect(v, w));
         return best;
     }
     tree_.traverse(BoxRay(v, w), best.t, [&](std::uint32_t first, std::uint32_t count) {
@@ -142,15 +122,8 @@ bool Accel::is_nearest(const Vec3& v, const Vec3& w, const SceneObject& self, do
     for (std::size_t k = 0; k < planes_.size(); ++k)
         if (in_front(plane_objects_[k], planes_[k]->intersect(v, w))) return false;
     if (tree_.empty()) {
-        const BoxRay ray(v, w);
-        for (std::size_t k = 0; k < list_boxes_.size(); ++k) {
-            double t[2];
-            ray.entries(list_boxes_[k], t_self, t);
-            for (int c = 0; c < 2; ++c) {
-                const SceneObject* object = t[c] <= t_self ? bounded_[2 * k + c] : nullptr;
-                if (object != nullptr && object != &self && in_front(object, object->intersect(v, w))) return false;
-            }
-        }
+        for (const SceneObject* object : bounded_)
+            if (object != &self && in_front(object, object->intersect(v, w))) return false;
         return true;
     }
     const bool blocked = tree_.traverse(BoxRay(v, w), t_self, [&](std::uint32_t first, std::uint32_t count) {

@@ -29,10 +29,14 @@ public:
     // few intersect calls they save).
     static constexpr std::size_t min_tree_size = 8;
 
-    // Up to this many spheres and boxes, and this many lights, the camera and
-    // every light get a direction buffer (core/direction_buffer.h) for the
-    // rays that start there. With a tree, a buffer cell listing more than
+    // From min_buffered_objects objects up to max_buffered_objects spheres and
+    // boxes, and up to max_buffered_lights lights, the camera and every light
+    // get a direction buffer (core/direction_buffer.h) for the rays that
+    // start there. (With fewer objects, looking up the cell costs more than
+    // the one or two intersect calls it could save: example1 and example2
+    // render faster without.) With a tree, a buffer cell listing more than
     // longest_buffer_list objects leaves its rays to the tree.
+    static constexpr std::size_t min_buffered_objects = 4;
     static constexpr std::size_t max_buffered_objects = 4096;
     static constexpr std::size_t max_buffered_lights = 16;
     static constexpr std::size_t longest_buffer_list = 16;
@@ -58,12 +62,10 @@ private:
     std::vector<const SceneObject*> bounded_;    // spheres and boxes in tree (leaf) order, or list order
     std::vector<SceneObject> leaf_objects_;      // with a tree: copies of bounded_, side by side
     Bvh tree_;                                   // empty when the list is short
-    std::vector<BvhNode> list_boxes_;            // without a tree: the boxes of bounded_, two per node
     std::vector<DirectionBuffer> buffers_;       // for the rays from the camera and from each light
 
     void make_buffers(const Scene& scene, const std::vector<Bounds>& boxes);
     void make_tree(const std::vector<Bounds>& boxes);
-    void make_list_boxes(const std::vector<Bounds>& boxes);
 
     // The buffer for rays starting at v, if there is one.
     const DirectionBuffer* buffer_at(const Vec3& v) const {
