@@ -1,8 +1,17 @@
 #include "core/tracer.h"
 
+#include <functional>
+#include <variant>
+#include <type_traits>
+#include <limits>
+#include <cmath>
+
+#include "core/accel.h"
+
 namespace rt {
 
 Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w) {
+    if (const Accel* accel = accel_for(scene)) return accel->nearest(v, w);
     Obstacle nearest;
     for (const SceneObject& object : scene.objects) {
         const double t = object.intersect(v, w);
@@ -12,6 +21,16 @@ Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w) {
         }
     }
     return nearest;
+}
+
+bool is_nearest(const Scene& scene, const Vec3& v, const Vec3& w, const SceneObject& self, double t_self) {
+    // An object outside the list can never be the nearest obstacle.
+    const SceneObject* begin = scene.objects.data();
+    const std::less<const SceneObject*> less;
+    if (less(&self, begin) || !less(&self, begin + scene.objects.size())) return false;
+    if (const Accel* accel = accel_for(scene)) return accel->is_nearest(v, w, self, t_self);
+    const Obstacle first = nearest_obstacle(scene, v, w);
+    return first.object == &self && first.t == t_self;
 }
 
 bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const SceneObject& self) {
@@ -32,7 +51,15 @@ bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const S
     const Vec3 n = self.get_normal(p);
     const double facing = dot(n, light - p);  // > 0: the light is on the outer side of the surface at p
     if (!(facing > 0.0)) return false;        // (also when n is NaN or zero)
-    const Obstacle first = nearest_obstacle(scene, light, p - light);
+    const Vec3 w = p - light;
+
+    // The common case first, with an any-hit search that stops at the first
+    // object in the way: `self` is the nearest obstacle and meets the ray at
+    // p (t = 1 up to 1e-10). Then the rule below says "lit" as well.
+    const double t_self = self.intersect(light, w);
+    if ((t_self >= 1.0 || 1.0 - t_self < 1e-10) && is_nearest(scene, light, w, self, t_self)) return true;
+
+    const Obstacle first = nearest_obstacle(scene, light, w);
     if (!first || !(first.t < 1.0)) return true;  // nothing in front of p
     // For a hit on `self` the tutorial's own tolerance, 1e-10 of the way from
     // the light, is enough: a surface facing the light cannot shadow itself

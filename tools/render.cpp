@@ -37,10 +37,17 @@ void usage(std::ostream& out, const char* program) {
         << "  --height H             image height in pixels (default 480, or W * 3/4)\n"
         << "                         another size keeps the horizontal field of view\n"
         << "  --threads N            how many threads render (default: all cores)\n"
+        << "  --spp N                rays per pixel, averaged (anti-aliasing; default 1:\n"
+        << "                         through the pixel centre, as the course and the grader do)\n"
         << "  --scale S              multiply every length in the scene by S\n"
         << "  --offset X,Y,Z         then move the whole scene by (X, Y, Z)\n"
-        << "  --count N, --seed S    object count and random seed of generated scenes\n"
-        << "  -h, --help             show this help\n";
+        << "  --count N              object count of generated scenes (`random`)\n"
+        << "  --seed S               random seed of generated scenes and of --spp (default 1)\n"
+        << "  -h, --help             show this help\n"
+        << "\n"
+        << "for benchmarks:\n"
+        << "  --brute-force          one thread, every object asked for every ray: the plain\n"
+        << "                         search the fast one is compared with (same image)\n";
 }
 
 void list_scenes(std::ostream& out) {
@@ -101,7 +108,10 @@ int run(const Options& o, const char* program) {
 
     ProgressBar bar;
     rt::RenderOptions options;
-    options.threads = o.threads;
+    options.threads = o.brute_force ? 1 : o.threads;
+    options.accelerate = !o.brute_force;
+    options.samples_per_pixel = o.samples_per_pixel;
+    options.seed = o.params.seed;
     options.progress = [&bar](int done, int total) { bar.update(done, total); };
     rt::RenderStats stats;
     const auto start = std::chrono::steady_clock::now();

@@ -21,6 +21,8 @@ RenderArgs parse_render_args(const std::vector<std::string>& args) {
         else if (a == "--width") o.width = int(parse_integer(a, value(), 1, max_image_side));
         else if (a == "--height") o.height = int(parse_integer(a, value(), 1, max_image_side));
         else if (a == "--threads") o.threads = int(parse_integer(a, value(), 1, 1024));
+        else if (a == "--spp") o.samples_per_pixel = int(parse_integer(a, value(), 1, 65536));
+        else if (a == "--brute-force") o.brute_force = true;
         else if (a == "--scale") o.scale = parse_number(a, value());
         else if (a == "--offset") o.offset = parse_vector(a, value());
         else if (a == "--count") o.params.count = parse_integer(a, value(), 1, 10'000'000);
@@ -30,6 +32,8 @@ RenderArgs parse_render_args(const std::vector<std::string>& args) {
         else throw std::invalid_argument("more than one scene given: '" + o.scene + "' and '" + a + "'");
     }
     if (!(o.scale > 0.0)) throw std::invalid_argument("--scale must be > 0");
+    if (o.brute_force && o.threads > 1)
+        throw std::invalid_argument("--brute-force renders with one thread; leave out --threads");
     return o;
 }
 

@@ -16,6 +16,8 @@ struct RenderArgs {
     std::string output;  // default: SCENE.png
     std::optional<int> width, height;
     int threads = 0;
+    int samples_per_pixel = 1;  // --spp
+    bool brute_force = false;   // --brute-force: the benchmarks' plain search
     double scale = 1.0;
     Vec3 offset{0.0, 0.0, 0.0};
     SceneParams params;
