@@ -42,12 +42,19 @@ endif()
 
 # ---- dependencies (packages, never copied sources) ----------------------------
 find_package(PNG REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb
+          DOC "Folder holding stb_image_write.h (Debian: libstb-dev)")
+if(NOT STB_INCLUDE_DIR)
+  message(FATAL_ERROR "stb_image_write.h not found. Install stb: Debian/Ubuntu 'apt-get install libstb-dev', "
+                      "vcpkg 'vcpkg install stb', or pass -DSTB_INCLUDE_DIR=<folder holding stb_image_write.h>.")
+endif()
 
 # ---- the engine ---------------------------------------------------------------
 add_library(rt_core STATIC
   core/accel.cpp core/bounds.cpp core/bvh.cpp core/camera.cpp core/direction_buffer.cpp core/image.cpp core/renderer.cpp
   core/sampler.cpp core/scene.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(rt_core PRIVATE PNG::PNG)
 
 # ---- the two implementations of the exercise contract -------------------------

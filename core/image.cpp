@@ -12,6 +12,25 @@
 
 #include "core/error.h"
 
+// stb_image_write is a single-header library: exactly one file of a program
+// compiles its implementation, this one. STBIW_STATIC keeps its functions
+// private to this file, so they cannot clash with another copy of stb.
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wdouble-promotion"
+#endif
+#include <stb_image_write.h>
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
+
 namespace rt {
 
 void check_resolution(long long width, long long height) {
@@ -35,29 +54,9 @@ Image::Image(int width, int height) : width(width), height(height) {
 
 namespace {
 
-// The PNG data of the image, encoded with libpng's simplified API (which
-// reports errors in png.message, without longjmp). PNG_IMAGE_FLAG_FAST: no
-// row filters and light compression, several times faster than the default
-// for files only a little larger; a 1920 x 1440 render is written in ~20 ms.
-struct PngBytes {
-    std::unique_ptr<unsigned char[]> data;  // not zero-filled: libpng writes it
-    std::size_t size = 0;
-};
-
-PngBytes encode_png(const Image& image) {
-    png_image png{};
-    png.version = PNG_IMAGE_VERSION;
-    png.width = png_uint_32(image.width);
-    png.height = png_uint_32(image.height);
-    png.format = PNG_FORMAT_RGB;
-    png.flags = PNG_IMAGE_FLAG_FAST;
-    png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(png);  // enough for any pixels: one pass
-    PngBytes bytes{std::unique_ptr<unsigned char[]>(new unsigned char[size]), 0};
-    const int ok = png_image_write_to_memory(&png, bytes.data.get(), &size, 0, image.rgb.data(), image.width * 3, nullptr);
-    png_image_free(&png);
-    if (!ok) throw ImageError(std::string("encoding the PNG data failed (libpng: ") + png.message + ")");
-    bytes.size = size;
-    return bytes;
+// stb hands the encoded bytes to this callback piece by piece.
+void append_to_stream(void* context, void* data, int size) {
+    static_cast<std::ofstream*>(context)->write(static_cast<const char*>(data), size);
 }
 
 std::string temporary_name_for(const std::filesystem::path& path) {
@@ -82,14 +81,20 @@ void write_png(const std::string& path, const Image& image) {
     if (image.width < 1 || image.height < 1 || image.rgb.size() != std::size_t(image.width) * image.height * 3)
         throw ImageError("write_png: the image is empty or its pixel buffer has the wrong size");
     if (std::filesystem::is_directory(path)) throw ImageError("cannot write '" + path + "': it is a folder");
-    const PngBytes bytes = encode_png(image);
+    // stb's defaults try all five PNG row filters on every row and compress
+    // hard: several times slower for files only a little smaller. One fixed
+    // filter (Paeth: predicts from the left, upper and upper-left pixels)
+    // and light compression write a 1920 x 1440 render in a fraction of the time.
+    stbi_write_force_png_filter = 4;
+    stbi_write_png_compression_level = 2;
     const std::string temporary = temporary_name_for(path);
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         if (!out) throw ImageError("cannot write '" + path + "': the folder does not exist or is not writable");
-        out.write(reinterpret_cast<const char*>(bytes.data.get()), std::streamsize(bytes.size));
+        const int ok = stbi_write_png_to_func(append_to_stream, &out, image.width, image.height, 3, image.rgb.data(),
+                                              image.width * 3);
         out.close();
-        if (!out) {
+        if (!ok || !out) {
             std::remove(temporary.c_str());
             throw ImageError("cannot write '" + path + "': writing the PNG data failed (disk full?)");
         }

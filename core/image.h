@@ -1,7 +1,7 @@
 // Images in memory and as PNG files.
 //
-// PNG files are written and read with libpng, which stays inside
-// image.cpp, so no other file needs its headers.
+// PNG files are written with stb_image_write and read with libpng; both
+// libraries stay inside image.cpp, so no other file needs their headers.
 #pragma once
 
 #include <cstddef>
