@@ -49,7 +49,7 @@ TEST_SUITE("image") {
         const fs::path dir = scratch("round-trip");
         for (auto [w, h] : {std::pair{1, 1}, std::pair{640, 480}, std::pair{3, 17}}) {
             const rt::Image image = gradient(w, h);
-            const std::string file = (dir / ("g" + std::to_string(w) + ".png")).string();
+            const std::string file = (dir / (std::to_string(w) + "-wide.png")).string();
             rt::write_png(file, image);
             const rt::Image back = rt::read_png(file, rt::PngFormat::rgb8_only);
             CHECK(back.width == w);
