@@ -28,8 +28,10 @@ Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w);
 bool is_nearest(const Scene& scene, const Vec3& v, const Vec3& w, const SceneObject& self, double t_self);
 
 // The shadow test: does the light at `light` reach the point p on the object
-// `self`? It does if the ray from the light towards p meets `self` first and
-// at p (t = 1), not some other object in between.
+// `self`? It does if p's surface faces the light and the ray from the light
+// towards p (t = 1 at p) meets no object clearly before p. "Clearly" allows
+// for rounding, with a tolerance that grows with the size of the coordinates
+// (see tracer.cpp), so that shadows stay right at every scale.
 bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const SceneObject& self);
 
 }  // namespace rt
