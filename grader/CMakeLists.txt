@@ -17,10 +17,13 @@ add_library(grader_core OBJECT
   checks/ex02_sphere_intersect.cpp checks/ex04_sphere_normal.cpp checks/ex05_diffuse_shader.cpp
   checks/ex07_plane_intersect.cpp checks/ex08_box_normal.cpp checks/ex09_reflected_direction.cpp
   checks/ex10_reflection_shader.cpp
-  child.cpp doctest_main.cpp protocol.cpp process.cpp render_check.cpp
+  child.cpp child_support.cpp doctest_main.cpp protocol.cpp process.cpp render_check.cpp
+  robustness.cpp lesson.cpp
   grading.cpp image_compare.cpp references.cpp report.cpp report_files.cpp
   options.cpp program.cpp teacher.cpp)
-target_link_libraries(grader_core PUBLIC rt_core rt_cli doctest::doctest)
+# rt_stress: the numerical stress cases of grader --robustness (it links no
+# implementation: the grader program's own one is measured).
+target_link_libraries(grader_core PUBLIC rt_stress rt_core rt_cli doctest::doctest)
 target_compile_definitions(grader_core
   PUBLIC
     DOCTEST_CONFIG_NO_POSIX_SIGNALS  # a crash must end the child: the grader reports it

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -64,5 +65,10 @@ struct GradingReport {
 // std::runtime_error when the work cannot be done at all (no child starts,
 // the picture folder cannot be written).
 GradingReport grade(const GradingSettings& settings);
+
+// The unit checks alone, without pictures, of settings.exercises (empty =
+// all) and of the exercises they depend on, by number (grader --robustness
+// asks them first: a formula that is wrong for ordinary rays is not measured).
+std::map<int, ExerciseResult> check_units(const GradingSettings& settings);
 
 }  // namespace rt::grader

@@ -81,6 +81,7 @@ Options parse_options(int argc, char** argv, bool teacher) {
         if (a == "-h" || a == "--help") o.help = true;
         else if (a == "--list") o.list = true;
         else if (a == "-v" || a == "--verbose") o.verbose = true;
+        else if (a == "--robustness") o.robustness = true;
         else if (a == "--json") o.json = value();
         else if (a == "--junit") o.junit = value();
         else if (a == "-o" || a == "--output") o.output = value();

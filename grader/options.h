@@ -16,6 +16,7 @@ struct Options {
     bool help = false;
     bool verbose = false;
     bool regenerate = false;  // grader-reference only
+    bool robustness = false;  // the stress cases' lesson (grader --robustness)
     std::string json, junit;  // report files, "" = none
     std::string output = "grader-output";
     std::string references;   // default: the course's grader/references

@@ -13,6 +13,7 @@
 #include "grader/process.h"
 #include "grader/references.h"
 #include "grader/report.h"
+#include "grader/robustness.h"
 #include "tools/terminal.h"
 
 #ifndef RT_GRADER_REFERENCES
@@ -27,6 +28,7 @@ int run_child_mode(const Options& o) {
     set_check_seed(o.seed);
     if (o.child_kind == "unit") return run_unit_child(o.child_target, o.only, o.result);
     if (o.child_kind == "render") return run_render_child(o.child_target, o.result, o.pixels);
+    if (o.child_kind == "robustness") return run_robustness_child(o.child_target, o.result, o.seed);
     return 2;
 }
 
@@ -44,16 +46,17 @@ void list_exercises() {
     std::printf("%s\n", tr("ui.list_theory", {{"list", theory}}).c_str());
 }
 
-void write_report_files(const Options& o, const GradingReport* report, const std::string& error) {
+void write_report_files(const Options& o, const GradingReport* report, const std::string& error,
+                        const RobustnessReport* lesson = nullptr) {
     try {
-        if (!o.json.empty()) write_gradescope_json(o.json, report, error);
-        if (!o.junit.empty()) write_junit_xml(o.junit, report, error);
+        if (!o.json.empty()) write_gradescope_json(o.json, report, error, lesson);
+        if (!o.junit.empty()) write_junit_xml(o.junit, report, error, lesson);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
     }
 }
 
-int grade_and_report(const Options& o, const char* argv0) {
+GradingSettings settings_from(const Options& o, const char* argv0) {
     GradingSettings settings;
     settings.exercises = o.exercises;
     settings.program = own_executable(argv0);
@@ -61,21 +64,45 @@ int grade_and_report(const Options& o, const char* argv0) {
     settings.output = o.output;
     settings.limits = {o.timeout_seconds, o.memory_mb};
     settings.seed = o.seed;
+    return settings;
+}
+
+// The grading run. With --robustness alone only the lesson runs (its exit
+// status says only whether the code crashed or hung); with a report file
+// too, the grading runs as well, because the file must carry the grade, and
+// the lesson is added to it as tests worth 0 points.
+int grade_and_report(const Options& o, const char* argv0) {
+    const GradingSettings settings = settings_from(o, argv0);
+    const bool grading = !o.robustness || !o.json.empty() || !o.junit.empty();
     GradingReport report;
+    int status = 0;
+    if (grading) {
+        try {
+            report = grade(settings);
+        } catch (const std::exception& e) {  // ReferenceError and every other reason the work cannot be done
+            std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
+            write_report_files(o, nullptr, e.what());
+            return 2;
+        }
+        print_report(stdout, report, {cli::use_colour(stdout), o.verbose});
+        status = report.all_passed() ? 0 : 1;
+    }
+    if (!o.robustness) {
+        write_report_files(o, &report, "");
+        return status;
+    }
+    RobustnessReport lesson;
     try {
-        report = grade(settings);
-    } catch (const ReferenceError& e) {
-        std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
-        write_report_files(o, nullptr, e.what());
-        return 2;
+        lesson = run_robustness(settings);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
-        write_report_files(o, nullptr, e.what());
+        write_report_files(o, grading ? &report : nullptr, grading ? "" : e.what());
         return 2;
     }
-    print_report(stdout, report, {cli::use_colour(stdout), o.verbose});
-    write_report_files(o, &report, "");
-    return report.all_passed() ? 0 : 1;
+    if (grading) std::printf("\n");
+    print_lesson(stdout, lesson, cli::use_colour(stdout));
+    write_report_files(o, grading ? &report : nullptr, "", &lesson);
+    return lesson.crashed() ? 1 : status;
 }
 
 }  // namespace

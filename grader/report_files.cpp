@@ -1,5 +1,6 @@
 // results.json for Gradescope and JUnit XML for CI: the same results as the
 // table, for programs.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 
 #include "grader/messages.h"
 #include "grader/report.h"
+#include "grader/robustness.h"
 
 namespace rt::grader {
 
@@ -85,9 +87,70 @@ std::string json_test(const ExerciseResult& e, const CheckResult& c, int index) 
     return out.str();
 }
 
+// One informational test of the lesson: 0 of 0 points, so that it never
+// changes the score; "failed" only where the student code crashed or hung.
+struct LessonTest {
+    std::string name, output, group, case_name;
+    bool trouble = false;  // a crash or a time-out
+    int robust = -1;       // 1 robust, 0 fragile, -1 not measured
+};
+
+std::vector<LessonTest> lesson_tests(const RobustnessReport& lesson) {
+    std::vector<LessonTest> tests;
+    for (const LessonGroup& g : lesson.groups) {
+        const std::string group = group_name(g);
+        if (g.state != LessonGroup::State::measured) {
+            const bool trouble = g.state == LessonGroup::State::crashed || g.state == LessonGroup::State::timed_out ||
+                                 std::any_of(g.not_ready.begin(), g.not_ready.end(),
+                                             [](const auto& e) { return e.second == Readiness::crashed; });
+            tests.push_back({tr("robust.test_name", {{"group", group}, {"title", tr("robust.not_measured")}}),
+                             group_status(g), g.id, "", trouble, -1});
+            continue;
+        }
+        for (const stress::CaseResult& c : g.cases)
+            tests.push_back({tr("robust.test_name", {{"group", group}, {"title", case_title(c)}}), case_lesson(c), g.id,
+                             c.name, false, c.passed ? 1 : 0});
+    }
+    return tests;
+}
+
+std::string json_lesson_test(const LessonTest& t, int index) {
+    std::ostringstream out;
+    out << "    {\"name\": " << json_string(t.name) << ", \"number\": " << json_string("R." + std::to_string(index))
+        << ", \"score\": 0, \"max_score\": 0, \"status\": \"" << (t.trouble ? "failed" : "passed") << "\""
+        << ", \"output\": " << json_string(t.output) << ", \"tags\": [\"robustness\", " << json_string(t.group)
+        << "], \"visibility\": \"visible\", \"extra_data\": {\"robustness_case\": " << json_string(t.case_name)
+        << ", \"group\": " << json_string(t.group) << ", \"robust\": "
+        << (t.robust < 0 ? "null" : t.robust ? "true" : "false") << "}}";
+    return out.str();
+}
+
+std::string junit_lesson_suite(const RobustnessReport& lesson, int& total, int& errors) {
+    std::ostringstream cases;
+    int suite_errors = 0, n = 0;
+    for (const LessonTest& t : lesson_tests(lesson)) {
+        ++n;
+        cases << "    <testcase classname=\"robustness." << t.group << "\" name=\"" << xml_text(t.name) << "\">";
+        if (t.trouble) {
+            ++suite_errors;
+            cases << "\n      <error type=\"crashed\" message=\"" << xml_text(t.output.substr(0, t.output.find('\n')))
+                  << "\">" << xml_text(t.output) << "</error>\n    ";
+        } else {
+            cases << "\n      <system-out>" << xml_text(t.output) << "</system-out>\n    ";
+        }
+        cases << "</testcase>\n";
+    }
+    total += n, errors += suite_errors;
+    std::ostringstream suite;
+    suite << "  <testsuite name=\"robustness\" tests=\"" << n << "\" failures=\"0\" errors=\"" << suite_errors << "\">\n"
+          << cases.str() << "  </testsuite>\n";
+    return suite.str();
+}
+
 }  // namespace
 
-void write_gradescope_json(const std::string& path, const GradingReport* report, const std::string& error) {
+void write_gradescope_json(const std::string& path, const GradingReport* report, const std::string& error,
+                           const RobustnessReport* lesson) {
     double score = 0.0;
     std::string tests;
     if (report != nullptr)
@@ -98,18 +161,24 @@ void write_gradescope_json(const std::string& path, const GradingReport* report,
                 tests += (tests.empty() ? "" : ",\n") + json_test(e, c, ++index);
             }
         }
+    if (lesson != nullptr) {
+        int index = 0;
+        for (const LessonTest& t : lesson_tests(*lesson)) tests += (tests.empty() ? "" : ",\n") + json_lesson_test(t, ++index);
+    }
     std::string output = error;
     if (report != nullptr && error.empty())
         output = report->all_passed() ? tr("ui.summary.all_passed") : tr("ui.summary.not_all");
     std::ostringstream out;
     out << "{\n  \"score\": " << number(score) << ",\n  \"execution_time\": "
-        << number(report != nullptr ? report->seconds : 0.0) << ",\n  \"output\": " << json_string(output)
+        << number((report != nullptr ? report->seconds : 0.0) + (lesson != nullptr ? lesson->seconds : 0.0))
+        << ",\n  \"output\": " << json_string(output)
         << ",\n  \"visibility\": \"visible\",\n  \"stdout_visibility\": \"visible\",\n  \"tests\": [\n"
         << tests << (tests.empty() ? "" : "\n") << "  ]\n}\n";
     write_atomically(path, out.str());
 }
 
-void write_junit_xml(const std::string& path, const GradingReport* report, const std::string& error) {
+void write_junit_xml(const std::string& path, const GradingReport* report, const std::string& error,
+                     const RobustnessReport* lesson) {
     std::ostringstream suites;
     int total = 0, failures = 0, errors = 0;
     if (report != nullptr)
@@ -143,6 +212,7 @@ void write_junit_xml(const std::string& path, const GradingReport* report, const
                << "  </testsuite>\n";
         ++total, ++errors;
     }
+    if (lesson != nullptr) suites << junit_lesson_suite(*lesson, total, errors);
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"grader\" tests=\"" << total
         << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\""

@@ -7,6 +7,7 @@
 #   alternatives  other correct solutions pass
 #   faults        crashing, looping, throwing, NaN code is reported per exercise
 #   cli           the command line and the reference-image checks
+#   robustness    grader --robustness: the stress cases' lesson, never a grade
 #
 # A fixture folder (mutants/NAME/, alternatives/NAME/, faults/NAME/) holds the
 # one exercise file it changes; the grader built for it takes the other three
@@ -24,7 +25,18 @@ add_executable(grader_selftest
 target_link_libraries(grader_selftest PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
 target_compile_definitions(grader_selftest PRIVATE
   RT_GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grader" RT_GRADER_REFERENCE_DIR="${references}")
-doctest_discover_tests(grader_selftest TEST_PREFIX "grader unit: " PROPERTIES LABELS "grader;unit")
+doctest_discover_tests(grader_selftest TEST_PREFIX "grader unit: ")
+# The parts of grader --robustness (label robustness too, so that
+# ctest -L robustness runs everything about it).
+add_executable(grader_robustness_selftest unit/main.cpp unit/test_robustness.cpp)
+target_link_libraries(grader_robustness_selftest PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
+doctest_discover_tests(grader_robustness_selftest TEST_PREFIX "grader unit: ")
+# Their labels are set once CTest knows the discovered tests: doctest's
+# PROPERTIES would pass a list of labels on unquoted (only the first arrives).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/unit_labels.cmake
+  "set_tests_properties(\${grader_selftest_TESTS} PROPERTIES LABELS \"grader;unit\")\n"
+  "set_tests_properties(\${grader_robustness_selftest_TESTS} PROPERTIES LABELS \"grader;unit;robustness\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/unit_labels.cmake)
 
 # ---- whole grading runs -----------------------------------------------------------------
 # grader_run(NAME LABEL PROGRAM EXIT_CODE MODE [EXERCISE n] [HINT key] [OUTCOME o] [REGEX r] [ARGS ...])
@@ -129,6 +141,54 @@ grader_fixture(fault nan_colour shading.cpp EXERCISE 10 HINT common.hint.bad_col
   REGEX "pixels have a NaN colour")
 grader_fixture(fault infinite_colour shading.cpp EXERCISE 10 HINT common.hint.bad_colour
   REGEX "pixels have an infinite colour")
+
+# ---- grader --robustness ------------------------------------------------------------------
+# The tutorial's formulas as a student writes them (bench/numerics/naive/,
+# the OBJECT library rt_naive_student that the numerics tests build anyway):
+# the grader accepts them; the lesson shows where they fail.
+add_executable(grader-naive)
+target_link_libraries(grader-naive PRIVATE rt_naive_student)
+rt_grader_link(grader-naive)
+set_target_properties(grader-naive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
+rt_add_grader_fixture(grader-fault-robustness_throws ${CMAKE_CURRENT_SOURCE_DIR}/faults/robustness_throws/sphere.cpp)
+
+# grader_robustness(NAME PROGRAM EXIT_CODE REGEX [NOT_REGEX r] [JSON SCORE s FRAGILE yes|no] [ARGS ...])
+function(grader_robustness name program exit_code regex)
+  cmake_parse_arguments(PARSE_ARGV 4 T "JSON" "NOT_REGEX;SCORE;FRAGILE" "ARGS")
+  string(MAKE_C_IDENTIFIER "robustness ${name}" folder)
+  file(MAKE_DIRECTORY ${work}/${folder})
+  list(JOIN T_ARGS "|" joined)
+  add_test(NAME "grader robustness: ${name}"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:${program}>" "-DARGS=--robustness|${joined}"
+      "-DEXIT_CODE=${exit_code}" "-DREGEX=${regex}" "-DNOT_REGEX=${T_NOT_REGEX}" "-DJSON=${T_JSON}"
+      "-DSCORE=${T_SCORE}" "-DFRAGILE=${T_FRAGILE}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_robustness.cmake
+    WORKING_DIRECTORY ${work}/${folder})
+  set_tests_properties("grader robustness: ${name}" PROPERTIES LABELS "grader;robustness")
+endfunction()
+
+grader_robustness("the pristine stubs: not implemented yet, no figures" grader-stubs 0
+  "Exercise 2 \\(Sphere::intersect\\) is not implemented yet.*- exercise 10 \\(reflection_shader\\): not implemented yet.*Nothing was measured yet"
+  NOT_REGEX "median error|answered with|hit or miss|fragile")
+grader_robustness("the reference code is robust" grader-reference 0
+  "does not change your grade.*Exercise 8: Box::get_normal.*Shadows and mirrors.*your formulas hold in all [0-9]+ cases"
+  NOT_REGEX "fragile|not implemented|crashed")
+grader_robustness("the tutorial's formulas: a lesson, not a failure" grader-naive 0
+  "does not change your grade.*fragile +a small sphere far away, distance/radius 10\\^7 to 10\\^8\n +hit or miss wrong for [0-9 ]+ of 10 000 rays.*Why: far from a small sphere.*The robust way: compute the discriminant"
+  NOT_REGEX "Plane::intersect|Shadows and mirrors" ARGS 2)
+grader_robustness("the tutorial's formulas in German" grader-naive 0
+  "an deiner Note ändert sie nichts.*anfällig +eine kleine Kugel weit weg.*Warum:.*Der robuste Weg:.*Schatten und Spiegel.*Kurz: [0-9]+ von [0-9]+ Fällen"
+  ARGS --lang de)
+grader_robustness("results.json: the grade unchanged, the lesson worth 0 points" grader-naive 0
+  "Sphere::intersect +13/13 +1/1 +passed.*How robust are your formulas"
+  JSON SCORE 70 FRAGILE yes)
+grader_robustness("results.json of the reference: nothing fragile" grader-reference 0 "How robust" ARGS 2 8
+  JSON SCORE 20 FRAGILE no)
+grader_robustness("an exception in the stress cases is reported like a crash" grader-fault-robustness_throws 1
+  "Exercise 2: Sphere::intersect.*in the stress cases: your code threw an exception: Sphere::intersect: the direction w is[ \n]+not finite"
+  ARGS 2)
+# ... and the ordinary grading accepts both (they are right for ordinary rays).
+grader_run("the tutorial's formulas pass every exercise" robustness grader-naive 0 all_pass)
+grader_run("the input check passes exercise 2" robustness grader-fault-robustness_throws 0 all_pass ARGS 2)
 
 # ---- the command line -------------------------------------------------------------------
 set(expect ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)

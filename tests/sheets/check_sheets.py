@@ -44,7 +44,7 @@ RENDER_OPTIONS_WITH_VALUE = {"-o", "--output", "--width", "--height", "--threads
                              "--offset", "--count", "--seed"}
 RENDER_FLAGS = {"--list", "-h", "--help"}
 GRADER_OPTIONS_WITH_VALUE = {"--lang", "--json", "--junit", "--timeout"}
-GRADER_FLAGS = {"--list", "-h", "--help"}
+GRADER_FLAGS = {"--list", "-h", "--help", "--robustness"}
 KEYWORDS = {"if", "for", "while", "switch", "return", "sizeof", "catch", "else", "int", "double",
             "main", "decltype", "static_cast"}
 BUILD_PATHS = {"build", "build/bin", "build/bin/Release", "build/main.png"}

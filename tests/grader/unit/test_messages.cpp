@@ -48,7 +48,7 @@ TEST_SUITE("messages") {
     }
 
     TEST_CASE("every key named in the grader's code exists") {
-        const std::regex key(R"re("((ex[0-9][0-9]|common|ui|ref|teacher)\.[A-Za-z0-9_.]*[A-Za-z0-9_])")re");
+        const std::regex key(R"re("((ex[0-9][0-9]|common|ui|ref|teacher|robust)\.[A-Za-z0-9_.]*[A-Za-z0-9_])")re");
         int seen = 0;
         for (const auto& entry : std::filesystem::recursive_directory_iterator(RT_GRADER_SOURCE_DIR)) {
             if (entry.path().extension() != ".cpp" || entry.path().filename() == "catalogue.cpp") continue;

@@ -1,0 +1,40 @@
+// What the grader needs around its child processes, for the grading run and
+// for `grader --robustness` alike: a private folder for their records, and
+// how a child ended, in words for the student (the current language).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "grader/process.h"
+
+namespace rt::grader {
+
+// A private folder for the children's records and pixels, removed at the end.
+class WorkFolder {
+public:
+    WorkFolder();
+    ~WorkFolder();
+    WorkFolder(const WorkFolder&) = delete;
+    WorkFolder& operator=(const WorkFolder&) = delete;
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+private:
+    std::filesystem::path path_;
+};
+
+// The details, then "Hint: ..." with the catalogue text of `hint` (if any).
+std::string with_hint(const std::string& details, std::string_view hint);
+// The hint for a crash or a time-out (kind "crash" or "timeout") in an
+// exercise: its own, if the catalogue has one, else the common one.
+std::string trouble_hint(std::string_view exercise_id, std::string_view kind);
+// "\nYour program printed: ..." with the end of the child's log; "" if it printed nothing.
+std::string printed_output(const std::string& log);
+// "the program crashed: SIGSEGV, segmentation fault: ..."
+std::string crash_text(const ChildOutcome& outcome);
+// "your code threw an exception: ...", or the memory limit for std::bad_alloc.
+std::string exception_text(const std::string& what, const ChildLimits& limits);
+std::string seconds_text(double seconds);
+
+}  // namespace rt::grader

@@ -1,0 +1,153 @@
+// grader --robustness, its parts: every stress case has its lesson in both
+// languages, the lesson's tests in results.json and JUnit are worth nothing,
+// and a crash is the only thing that counts.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "grader/exercises.h"
+#include "grader/messages.h"
+#include "grader/report.h"
+#include "grader/robustness.h"
+
+using namespace rt::grader;
+
+namespace {
+
+std::string read_all(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+rt::stress::CaseResult far_sphere(bool passed) {
+    rt::stress::CaseResult c;
+    c.name = "sphere far 1e7";
+    c.trials = 10000, c.hits = 5000;
+    c.misclassified = passed ? 0 : 12, c.misclassified_outside = c.misclassified;
+    c.ulp_median = passed ? 0.6 : 1.6e6, c.ulp_max = c.ulp_max_clear = passed ? 5 : 1.5e8;
+    c.passed = passed;
+    return c;
+}
+
+RobustnessReport sample_lesson() {
+    RobustnessReport lesson;
+    lesson.oracle = "__float128";
+    LessonGroup sphere;
+    sphere.id = "sphere", sphere.exercises = {2};
+    sphere.cases = {far_sphere(true), far_sphere(false)};
+    LessonGroup box;
+    box.id = "box", box.exercises = {8};
+    box.state = LessonGroup::State::not_ready;
+    box.not_ready = {{8, Readiness::not_implemented}};
+    lesson.groups = {sphere, box};
+    lesson.seconds = 0.5;
+    return lesson;
+}
+
+GradingReport one_passed_check() {
+    GradingReport report;
+    ExerciseResult e;
+    e.exercise = find_exercise(2);
+    e.checks = {CheckResult{"ex02.head_on", "head on", Outcome::passed, "", "", {}, false, {}}};
+    report.exercises.push_back(e);
+    return report;
+}
+
+}  // namespace
+
+TEST_SUITE("robustness") {
+    TEST_CASE("every stress case of the library has a lesson, or measures only the core") {
+        rt::stress::Options few;
+        few.trials = 40;
+        std::vector<rt::stress::CaseResult> cases = rt::stress::run_kernel_cases(rt::stress::robust_kernels(), few).cases;
+        const auto scenes = rt::stress::run_scene_cases("reference", few).cases;
+        cases.insert(cases.end(), scenes.begin(), scenes.end());
+        if (!rt::stress::oracle_available()) return;  // no case runs without the oracle
+        REQUIRE(cases.size() >= 15);
+        for (const auto& c : cases) {
+            CAPTURE(c.name);
+            CHECK((has_lesson(c.name) || core_only_case(c.name)));
+            if (!has_lesson(c.name)) continue;
+            rt::stress::CaseResult fragile = c;  // with its explanation
+            fragile.passed = false;
+            for (Language language : {Language::en, Language::de}) {
+                set_language(language);
+                const std::string title = case_title(c), lesson = case_lesson(fragile);
+                CHECK(title != c.name);  // translated, not the library's own name
+                CHECK(lesson.find("missing message") == std::string::npos);
+                CHECK(lesson.find(language == Language::en ? "\nWhy: " : "\nWarum: ") != std::string::npos);
+                CHECK(title.find("{") == std::string::npos);
+                CHECK(lesson.find("{") == std::string::npos);
+            }
+            set_language(Language::en);
+        }
+    }
+
+    TEST_CASE("a fragile case says why and the robust way, a robust one only its figures") {
+        set_language(Language::en);
+        const std::string fragile = case_lesson(far_sphere(false));
+        CHECK(fragile.find("fragile: hit or miss wrong for 12 of 10 000 rays (0.12") == 0);
+        CHECK(fragile.find("largest 1.5e8") != std::string::npos);
+        CHECK(fragile.find("Why: far from a small sphere") != std::string::npos);
+        CHECK(fragile.find("The robust way:") != std::string::npos);
+        const std::string robust = case_lesson(far_sphere(true));
+        CHECK(robust.find("ok: hit or miss right for all 10 000 rays") == 0);
+        CHECK(robust.find("Why") == std::string::npos);
+        set_language(Language::de);
+        CHECK(case_lesson(far_sphere(false)).find("anfällig: Treffer oder nicht: falsch für 12 von 10 000") == 0);
+        CHECK(case_title(far_sphere(false)) == "eine kleine Kugel weit weg, Abstand/Radius 10^6 bis 10^7");
+        set_language(Language::en);
+    }
+
+    TEST_CASE("only a crash or a hang counts") {
+        RobustnessReport lesson = sample_lesson();
+        CHECK(!lesson.crashed());  // fragile cases and a missing exercise are no trouble
+        lesson.groups[1].not_ready = {{8, Readiness::crashed}};
+        CHECK(lesson.crashed());
+        lesson = sample_lesson();
+        lesson.groups[0].state = LessonGroup::State::timed_out;
+        CHECK(lesson.crashed());
+        CHECK(sample_lesson().groups[0].fragile() == 1);
+    }
+
+    TEST_CASE("results.json: the lesson tests are worth 0 of 0 points and the score stays") {
+        set_language(Language::en);
+        const std::string path = (std::filesystem::temp_directory_path() / "grader-robustness-test.json").string();
+        const GradingReport report = one_passed_check();
+        const RobustnessReport lesson = sample_lesson();
+        write_gradescope_json(path, &report, "", &lesson);
+        const std::string json = read_all(path);
+        CHECK(json.find("\"score\": 10,") != std::string::npos);
+        const std::regex lesson_test(R"("score": 0, "max_score": 0, "status": "passed"[^\n]*"tags": \["robustness")");
+        const auto count = std::distance(std::sregex_iterator(json.begin(), json.end(), lesson_test), std::sregex_iterator());
+        CHECK(count == 3);  // two cases, and the group that was not measured
+        CHECK(json.find("Robustness, exercise 2: a small sphere far away, distance/radius 10^6 to 10^7") != std::string::npos);
+        CHECK(json.find("\"robust\": false") != std::string::npos);
+        CHECK(json.find("\"robust\": true") != std::string::npos);
+        CHECK(json.find("Exercise 8 (Box::get_normal) is not implemented yet") != std::string::npos);
+        CHECK(json.find("\"visibility\": \"visible\", \"extra_data\": {\"robustness_case\"") != std::string::npos);
+        std::filesystem::remove(path);
+    }
+
+    TEST_CASE("JUnit: a suite of its own that fails only for a crash") {
+        const std::string path = (std::filesystem::temp_directory_path() / "grader-robustness-test.xml").string();
+        const GradingReport report = one_passed_check();
+        RobustnessReport lesson = sample_lesson();
+        write_junit_xml(path, &report, "", &lesson);
+        std::string xml = read_all(path);
+        CHECK(xml.find("<testsuite name=\"robustness\" tests=\"3\" failures=\"0\" errors=\"0\">") != std::string::npos);
+        CHECK(xml.find("<system-out>fragile: hit or miss wrong") != std::string::npos);
+        lesson.groups[1].state = LessonGroup::State::crashed;
+        lesson.groups[1].message = "in the stress cases: the program crashed: SIGSEGV";
+        write_junit_xml(path, &report, "", &lesson);
+        xml = read_all(path);
+        CHECK(xml.find("<testsuite name=\"robustness\" tests=\"3\" failures=\"0\" errors=\"1\">") != std::string::npos);
+        CHECK(xml.find("<error type=\"crashed\" message=\"in the stress cases: the program crashed: SIGSEGV\"") != std::string::npos);
+        std::filesystem::remove(path);
+    }
+}
