@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "grader/exercises.h"
 #include "grader/messages.h"
@@ -301,12 +302,18 @@ void print_lesson(std::FILE* out, const RobustnessReport& report, bool colour) {
                                     "")
                                 .c_str());
     int total = 0, fragile = 0;
+    bool oracle_told = false;  // without the oracle no group runs: said once
     for (const LessonGroup& g : report.groups) {
+        if (g.state == LessonGroup::State::no_oracle) {
+            if (!std::exchange(oracle_told, true)) std::fprintf(out, "\n%s", wrapped(group_status(g), "").c_str());
+            continue;
+        }
         print_group(out, g, colour);
         total += int(g.cases.size()), fragile += g.fragile();
     }
     std::string summary;
     if (report.crashed()) summary = tr("robust.summary.crashed");
+    else if (total == 0 && oracle_told) return;  // nothing could run here: said above
     else if (total == 0) summary = tr("robust.summary.none");
     else if (fragile == 0) summary = tr("robust.summary.robust", {{"total", std::to_string(total)}});
     else summary = tr("robust.summary.fragile", {{"fragile", std::to_string(fragile)}, {"total", std::to_string(total)}});

@@ -3,6 +3,7 @@
 // and a crash is the only thing that counts.
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -47,6 +48,17 @@ RobustnessReport sample_lesson() {
     lesson.groups = {sphere, box};
     lesson.seconds = 0.5;
     return lesson;
+}
+
+std::string printed(const RobustnessReport& lesson) {
+    std::FILE* file = std::tmpfile();
+    REQUIRE(file != nullptr);
+    print_lesson(file, lesson, false);
+    std::rewind(file);
+    std::string text;
+    for (int c = std::fgetc(file); c != EOF; c = std::fgetc(file)) text += char(c);
+    std::fclose(file);
+    return text;
 }
 
 GradingReport one_passed_check() {
@@ -113,6 +125,34 @@ TEST_SUITE("robustness") {
         lesson.groups[0].state = LessonGroup::State::timed_out;
         CHECK(lesson.crashed());
         CHECK(sample_lesson().groups[0].fragile() == 1);
+    }
+
+    TEST_CASE("the printed lesson: figures, why once per kind of failure, and the summary") {
+        set_language(Language::en);
+        RobustnessReport lesson = sample_lesson();
+        lesson.groups[0].cases.push_back(far_sphere(false));
+        const std::string text = printed(lesson);
+        CHECK(text.find("does not change your grade") != std::string::npos);
+        CHECK(text.find("  ok       a small sphere far away, distance/radius 10^6 to 10^7\n") != std::string::npos);
+        CHECK(text.find("  fragile  a small sphere far away") != std::string::npos);
+        const auto why = text.find("Why: far from a small sphere");
+        REQUIRE(why != std::string::npos);
+        CHECK(text.find("Why: far from a small sphere", why + 1) == std::string::npos);  // two fragile cases, one explanation
+        CHECK(text.find("Exercise 8 (Box::get_normal) is not implemented yet") != std::string::npos);
+        CHECK(text.find("In short: 2 of 3 cases") != std::string::npos);
+    }
+
+    TEST_CASE("without a type wider than double the lesson says so once") {
+        set_language(Language::de);
+        RobustnessReport lesson = sample_lesson();
+        for (LessonGroup& g : lesson.groups) g.state = LessonGroup::State::no_oracle, g.cases.clear();
+        const std::string text = printed(lesson);
+        const auto said = text.find("Die Härtefälle brauchen");
+        CHECK(said != std::string::npos);
+        CHECK(text.find("Die Härtefälle brauchen", said + 1) == std::string::npos);
+        CHECK(text.find("Noch wurde nichts gemessen") == std::string::npos);
+        CHECK(text.find("Aufgabe 2:") == std::string::npos);
+        set_language(Language::en);
     }
 
     TEST_CASE("results.json: the lesson tests are worth 0 of 0 points and the score stays") {
