@@ -42,6 +42,7 @@ endif()
 
 # ---- dependencies (packages, never copied sources) ----------------------------
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # comes with libpng; compresses the PNG data stb writes
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb
           DOC "Folder holding stb_image_write.h (Debian: libstb-dev)")
 if(NOT STB_INCLUDE_DIR)
@@ -55,7 +56,7 @@ add_library(rt_core STATIC
   core/sampler.cpp core/scene.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(rt_core PRIVATE PNG::PNG)
+target_link_libraries(rt_core PRIVATE PNG::PNG ZLIB::ZLIB)
 
 # ---- the two implementations of the exercise contract -------------------------
 # OBJECT libraries: their definitions go straight into each program, so the

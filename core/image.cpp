@@ -1,8 +1,10 @@
 #include "core/image.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +19,12 @@
 // private to this file, so they cannot clash with another copy of stb.
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC
+// stb writes the PNG (rows, filters, chunks, checksums) and leaves the
+// compression to a zlib-style function. Its own one is simple and slow (about
+// 90 ms for a 1920 x 1440 render); zlib, which libpng needs anyway, at its
+// fastest level takes a fraction of that for files of about the same size.
+static unsigned char* rt_zlib_compress(unsigned char* data, int size, int* out_size, int quality);
+#define STBIW_ZLIB_COMPRESS rt_zlib_compress
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
@@ -30,6 +38,20 @@
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
+
+// The compressed data in memory from malloc (stb frees it with free()), or
+// nullptr on failure, which makes stb report the write as failed.
+static unsigned char* rt_zlib_compress(unsigned char* data, int size, int* out_size, int /*quality*/) {
+    uLongf capacity = compressBound(uLong(size));
+    auto* out = static_cast<unsigned char*>(std::malloc(capacity));
+    if (out == nullptr) return nullptr;
+    if (compress2(out, &capacity, data, uLong(size), Z_BEST_SPEED) != Z_OK) {
+        std::free(out);
+        return nullptr;
+    }
+    *out_size = int(capacity);
+    return out;
+}
 
 namespace rt {
 
@@ -81,12 +103,10 @@ void write_png(const std::string& path, const Image& image) {
     if (image.width < 1 || image.height < 1 || image.rgb.size() != std::size_t(image.width) * image.height * 3)
         throw ImageError("write_png: the image is empty or its pixel buffer has the wrong size");
     if (std::filesystem::is_directory(path)) throw ImageError("cannot write '" + path + "': it is a folder");
-    // stb's defaults try all five PNG row filters on every row and compress
-    // hard: several times slower for files only a little smaller. One fixed
+    // stb's default tries all five PNG row filters on every row; one fixed
     // filter (Paeth: predicts from the left, upper and upper-left pixels)
-    // and light compression write a 1920 x 1440 render in a fraction of the time.
+    // is faster and compresses renders about as well.
     stbi_write_force_png_filter = 4;
-    stbi_write_png_compression_level = 2;
     const std::string temporary = temporary_name_for(path);
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
