@@ -3,6 +3,7 @@
 // Built twice from this one file: `render` with your code in student/ and
 // `render-reference` with the teacher's code in reference/ (RT_IMPLEMENTATION
 // says which). Both take the same options; see usage() below.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -51,11 +52,11 @@ void usage(std::ostream& out, const char* program) {
 }
 
 void list_scenes(std::ostream& out) {
-    for (const rt::SceneInfo& info : rt::all_scenes()) {
-        out << "  " << info.name;
-        for (std::size_t pad = info.name.size(); pad < 12; ++pad) out << ' ';
-        out << ' ' << info.description << '\n';
-    }
+    const std::vector<rt::SceneInfo> scenes = rt::all_scenes();
+    std::size_t column = 0;  // the descriptions start in one column
+    for (const rt::SceneInfo& info : scenes) column = std::max(column, info.name.size());
+    for (const rt::SceneInfo& info : scenes)
+        out << "  " << info.name << std::string(column - info.name.size() + 2, ' ') << info.description << '\n';
 }
 
 // A one-line progress bar on stderr, drawn only on a terminal and only once
