@@ -1,10 +1,10 @@
 #include "core/tracer.h"
 
-#include <functional>
-#include <variant>
-#include <type_traits>
-#include <limits>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <type_traits>
+#include <variant>
 
 #include "core/accel.h"
 
