@@ -47,7 +47,7 @@ void write_bytes(const fs::path& file, const std::vector<char>& bytes) {
 TEST_SUITE("image") {
     TEST_CASE("PNG round trip: the pixels written are the pixels read") {
         const fs::path dir = scratch("round-trip");
-        for (auto [w, h] : {std::pair{1, 1}, std::pair{640, 480}, std::pair{3, 17}}) {
+        for (auto [w, h] : {std::pair{1, 1}, std::pair{640, 480}, std::pair{3, 17}, std::pair{1600, 1200}}) {
             const rt::Image image = gradient(w, h);
             const std::string file = (dir / (std::to_string(w) + "-wide.png")).string();
             rt::write_png(file, image);
