@@ -52,7 +52,7 @@ endif()
 
 # ---- the engine ---------------------------------------------------------------
 add_library(rt_core STATIC
-  core/accel.cpp core/bounds.cpp core/bvh.cpp core/camera.cpp core/direction_buffer.cpp core/image.cpp core/zlib_stream.cpp core/renderer.cpp
+  core/accel.cpp core/bounds.cpp core/bvh.cpp core/camera.cpp core/direction_buffer.cpp core/exposure_table.cpp core/image.cpp core/zlib_stream.cpp core/renderer.cpp
   core/sampler.cpp core/scene.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})

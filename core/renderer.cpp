@@ -6,11 +6,13 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
 #include "core/accel.h"
+#include "core/exposure_table.h"
 #include "core/sampler.h"
 #include "core/tracer.h"
 
@@ -63,7 +65,9 @@ class TileRenderer {
 public:
     TileRenderer(const Scene& scene, const RenderOptions& options, Image& image)
         : scene_(scene), depth_(options.max_depth), sampler_(options.samples_per_pixel, options.seed),
-          image_(image) {}
+          image_(image) {
+        if (ExposureTable::applies_to(scene.photo_exposure)) exposure_.emplace(scene.photo_exposure);
+    }
 
     // Renders one tile; returns how many of its pixels were NaN.
     long long render(const Tile& tile) const {
@@ -86,8 +90,20 @@ private:
     }
 
     int store(int i, int j, const Vec3& raw) const {
-        const Vec3 color = expose(raw, scene_.photo_exposure);
         std::uint8_t* out = image_.pixel(i, j);
+        if (exposure_) {
+            // The same values as below, without three calls of exp() (the
+            // exposed colour is NaN exactly when the raw one is).
+            if (std::isnan(raw.x) || std::isnan(raw.y) || std::isnan(raw.z)) {
+                out[0] = 255, out[1] = 0, out[2] = 255;
+                return 1;
+            }
+            out[0] = exposure_->level(raw.x);
+            out[1] = exposure_->level(raw.y);
+            out[2] = exposure_->level(raw.z);
+            return 0;
+        }
+        const Vec3 color = expose(raw, scene_.photo_exposure);
         if (std::isnan(color.x) || std::isnan(color.y) || std::isnan(color.z)) {
             // Magenta stands out in any scene: the grader and render report it too.
             out[0] = 255, out[1] = 0, out[2] = 255;
@@ -103,6 +119,7 @@ private:
     int depth_;
     PixelSampler sampler_;
     Image& image_;
+    std::optional<ExposureTable> exposure_;  // for a positive exposure
 };
 
 Tile tile_number(int k, const Image& image) {
