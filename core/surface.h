@@ -12,7 +12,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <variant>
 
@@ -71,6 +73,20 @@ inline Vec3 seen_normal(const SceneObject& object, const Vec3& p, const Vec3& c)
     return best;
 }
 
+// std::nextafter(from, to), the neighbouring double of `from` in the
+// direction of `to`, written out: the library call is not inlined, and a box
+// hit needs four of them. (Positive doubles are ordered like their bit
+// patterns, negative ones the other way round.)
+inline double next_toward(double from, double to) {
+    if (std::isnan(from) || std::isnan(to)) return from + to;
+    if (from == to) return to;
+    if (from == 0.0) return std::copysign(std::numeric_limits<double>::denorm_min(), to);
+    std::uint64_t bits = std::bit_cast<std::uint64_t>(from);
+    if ((from < to) == (from > 0.0)) ++bits;  // away from zero
+    else --bits;                              // towards zero
+    return std::bit_cast<double>(bits);
+}
+
 // The point of the surface nearest to p (p itself if that is not defined);
 // n is the outward normal at p (seen_normal).
 inline Vec3 surface_point(const Sphere& s, const Vec3& p, const Vec3&) {
@@ -93,7 +109,7 @@ inline Vec3 surface_point(const Box& b, const Vec3& p, const Vec3& n) {
             q[i] = n[i] > 0.0 ? b.upper[i] : b.lower[i];
             continue;
         }
-        const double low = std::nextafter(b.lower[i], b.upper[i]), high = std::nextafter(b.upper[i], b.lower[i]);
+        const double low = next_toward(b.lower[i], b.upper[i]), high = next_toward(b.upper[i], b.lower[i]);
         q[i] = low <= high ? std::clamp(p[i], low, high) : 0.5 * b.lower[i] + 0.5 * b.upper[i];
     }
     return is_finite(q) ? q : p;

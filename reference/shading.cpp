@@ -36,15 +36,21 @@ Vec3 reflection_shader(const Vec3& c, const Vec3& n, const Vec3& p, const Scene&
 // tutorial; at ordinary scales both give the same image.
 Vec3 SceneObject::shader(const Vec3& p_in, const Vec3& c_in, const Scene& scene, int depth) const {
     const Object& look = this->look();
+
+    // Ambient light: the object's own colour, everywhere the same.
+    Vec3 color = look.ambient * look.color;
+    // Without diffuse and mirror light that is all: no normal is needed (the
+    // chessboard of example5 is such an object).
+    const bool diffuse = look.diffuse > 0.0 && !scene.lights.empty();
+    const bool mirror = look.reflection > 0.0 && depth > 0;
+    if (!diffuse && !mirror) return color;
+
     const Vec3 c = normalize(c_in);             // unit vector back along the incoming ray
     const Vec3 n = seen_normal(*this, p_in, c);  // outward unit normal at p (get_normal, checked)
     const Vec3 p = surface_point(*this, p_in, n);  // the hit point, exactly on the surface
 
-    // Ambient light: the object's own colour, everywhere the same.
-    Vec3 color = look.ambient * look.color;
-
     // Diffuse light from every light source that is not hidden behind an object.
-    if (look.diffuse > 0.0) {
+    if (diffuse) {
         for (const Vec3& light : scene.lights) {
             if (!light_reaches(scene, light, p, *this)) continue;
             const Vec3 l = -normalize(p - light);  // unit vector towards the light
@@ -53,7 +59,7 @@ Vec3 SceneObject::shader(const Vec3& p_in, const Vec3& c_in, const Scene& scene,
     }
 
     // Mirror light: what the reflected ray sees, tinted by the object's colour.
-    if (look.reflection > 0.0 && depth > 0) {
+    if (mirror) {
         const Vec3 origin = spawn_origin(*this, p, n);  // just outside the surface
         color += look.reflection * reflection_shader(c, n, origin, scene, depth - 1) * look.color;
     }

@@ -3,9 +3,12 @@
 // bit, and the reference objects get the special inputs right.
 #include <doctest/doctest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <vector>
 
 #include "bench/numerics/random.h"
 #include "bench/numerics/robust_kernels.h"
@@ -114,4 +117,27 @@ TEST_SUITE("numerics: kernels") {
             CHECK_FALSE(rt::light_reaches(scene, s * Vec3{1e9, 0, 1e9}, s * Vec3{-1.05, 0, 0}, floor));
         }
     }
+}
+
+TEST_SUITE("numerics: kernels") {
+TEST_CASE("next_toward is std::nextafter, for every kind of double") {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    const double big = std::numeric_limits<double>::max();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::vector<double> values = {0.0,  -0.0,  tiny,  -tiny, 1e-310, -1e-310, 2.2250738585072014e-308,
+                                        1.0,  -1.0,  0.5,   -3.75, 1e8,    -1e8,    big,
+                                        -big, inf,   -inf,  nan,   1.0 + 1e-16};
+    int compared = 0;
+    for (const double from : values)
+        for (const double to : values) {
+            const double ours = rt::next_toward(from, to), library = std::nextafter(from, to);
+            CAPTURE(from);
+            CAPTURE(to);
+            if (std::isnan(library)) CHECK(std::isnan(ours));
+            else CHECK(std::bit_cast<std::uint64_t>(ours) == std::bit_cast<std::uint64_t>(library));
+            ++compared;
+        }
+    CHECK(compared == int(values.size() * values.size()));
+}
 }
