@@ -37,12 +37,16 @@ ExposureTable::ExposureTable(double photo_exposure) : exposure_(photo_exposure) 
     for (int k = 1; k <= 255; ++k) threshold_[std::size_t(k)] = smallest_with_level(k);
     threshold_[256] = infinity;
 
+    // For an extremely small exposure (below about 3e-308) even the largest
+    // double stays below level 254, and for an extremely large one the scale
+    // overflows: then one bucket, level 0, and the search from there does it.
     bucket_scale_ = double(bucket_count) / threshold_[254];
-    bucket_level_.resize(bucket_count);
+    if (!(bucket_scale_ > 0.0 && bucket_scale_ < infinity)) bucket_scale_ = 0.0;
+    bucket_level_.assign(bucket_count, 0);
     int k = 0;
-    for (std::size_t b = 0; b < bucket_count; ++b) {
+    for (std::size_t b = 0; bucket_scale_ > 0.0 && b < bucket_count; ++b) {
         const double left = double(b) / bucket_scale_;
-        while (left >= threshold_[std::size_t(k) + 1]) ++k;
+        while (k < 255 && left >= threshold_[std::size_t(k) + 1]) ++k;
         bucket_level_[b] = std::uint8_t(k);
     }
 }

@@ -31,8 +31,10 @@ public:
     // to_8bit(1 - exp(-x * photo_exposure)); x must not be NaN.
     std::uint8_t level(double x) const {
         if (!(x > 0.0)) return 0;  // 1 - exp(-x e) <= 0
-        std::size_t bucket = std::size_t(x * bucket_scale_);
-        if (bucket >= bucket_count) bucket = bucket_count - 1;
+        // (Compared before the conversion: a double beyond size_t's range,
+        // x = infinity for one, must not be converted.)
+        const double position = x * bucket_scale_;
+        const std::size_t bucket = position < double(bucket_count) ? std::size_t(position) : bucket_count - 1;
         int k = bucket_level_[bucket];
         while (k < 255 && x >= threshold_[k + 1]) ++k;
         while (x < threshold_[k]) --k;  // rounding of the bucket number (threshold_[0] = 0 < x)

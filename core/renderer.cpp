@@ -8,6 +8,7 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -171,8 +172,14 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
         nan_pixels += nans;
     };
 
+    // If the system refuses to start another thread (a process limit, little
+    // memory), the threads started so far render all the tiles.
     std::vector<std::thread> helpers;
-    for (int k = 1; k < threads; ++k) helpers.emplace_back(work, false);
+    helpers.reserve(std::size_t(threads));
+    try {
+        for (int k = 1; k < threads; ++k) helpers.emplace_back(work, false);
+    } catch (const std::system_error&) {
+    }
     work(true);
     for (std::thread& helper : helpers) helper.join();
     if (failure) std::rethrow_exception(failure);

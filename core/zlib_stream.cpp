@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 #include <new>
+#include <system_error>
 #include <thread>
 
 #include "core/error.h"
@@ -69,9 +70,17 @@ std::vector<unsigned char> zlib_compress(const unsigned char* data, std::size_t 
             failures[k] = std::current_exception();
         }
     };
+    // Piece k > 0 on a thread of its own. Where a thread cannot be started
+    // (a process limit, little memory), this thread compresses the piece.
     std::vector<std::thread> helpers;
-    for (std::size_t k = 1; k < pieces; ++k) helpers.emplace_back(work, k);
+    helpers.reserve(pieces);
+    std::size_t started = 1;
+    try {
+        for (; started < pieces; ++started) helpers.emplace_back(work, started);
+    } catch (const std::system_error&) {
+    }
     work(0);
+    for (std::size_t k = started; k < pieces; ++k) work(k);
     for (std::thread& helper : helpers) helper.join();
     for (const std::exception_ptr& failure : failures)
         if (failure) std::rethrow_exception(failure);

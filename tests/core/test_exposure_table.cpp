@@ -18,7 +18,11 @@ unsigned char by_formula(double x, double exposure) {
 TEST_SUITE("renderer") {
     TEST_CASE("ExposureTable: the same 8-bit value as expose() and to_8bit(), next to every threshold and anywhere") {
         std::mt19937_64 random(2026);
-        for (const double exposure : {1.0, 3.0, 0.5, 1e-3, 7.25, 1e3, 1e-200, 1e200}) {
+        // Down to subnormal exposures (where even the largest double stays
+        // below level 254) and up to the largest double.
+        for (const double exposure : {1.0, 3.0, 0.5, 1e-3, 7.25, 1e3, 1e-200, 1e200, 2.5e-308, 1e-310,
+                                      std::numeric_limits<double>::denorm_min(), 3e305,
+                                      std::numeric_limits<double>::max()}) {
             CAPTURE(exposure);
             const rt::ExposureTable table(exposure);
             long long checked = 0, mismatches = 0;
@@ -27,7 +31,7 @@ TEST_SUITE("renderer") {
                 if (table.level(x) != by_formula(x, exposure)) ++mismatches;
             };
             // Around each level change of the formula itself, ulp by ulp.
-            for (double x = 1e-300; x < 1e300;) {
+            for (double x = std::numeric_limits<double>::denorm_min(); x < std::numeric_limits<double>::max();) {
                 const unsigned char level = by_formula(x, exposure);
                 if (level == 255) break;
                 // Find the next change by doubling, then bisection.

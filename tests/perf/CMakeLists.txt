@@ -23,3 +23,15 @@ add_test(NAME "cli: brute force and fast path write the same image"
   COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:render-reference>" -P ${CMAKE_CURRENT_SOURCE_DIR}/same_image.cmake
   WORKING_DIRECTORY ${RT_CLI_DIR})
 set_tests_properties("cli: brute force and fast path write the same image" PROPERTIES LABELS cli)
+
+# A system that refuses new threads: the work is done without them (Linux,
+# where LD_PRELOAD can replace pthread_create; not with the sanitizers, whose
+# runtime must be loaded first).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT RT_SANITIZE)
+  add_library(rt_refuse_threads MODULE refuse_threads.cpp)
+  add_test(NAME "cli: a system that refuses new threads gets the same image"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:render-reference>" "-DPRELOAD=$<TARGET_FILE:rt_refuse_threads>"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/refused_threads.cmake
+    WORKING_DIRECTORY ${RT_CLI_DIR})
+  set_tests_properties("cli: a system that refuses new threads gets the same image" PROPERTIES LABELS cli)
+endif()
