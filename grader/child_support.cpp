@@ -1,10 +1,10 @@
 #include "grader/child_support.h"
 
 #include <atomic>
-#include <fstream>
 #include <sstream>
 
 #include "grader/messages.h"
+#include "grader/protocol.h"
 
 namespace fs = std::filesystem;
 
@@ -25,10 +25,7 @@ WorkFolder::~WorkFolder() {
 namespace {
 
 std::string read_tail(const std::string& path, std::size_t max_chars = 600) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream content;
-    content << in.rdbuf();
-    std::string text = content.str();
+    std::string text = read_whole_file(path);
     if (text.size() > max_chars) text = "..." + text.substr(text.size() - max_chars);
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
     return text;

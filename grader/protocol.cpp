@@ -37,13 +37,17 @@ Record decode_record(std::string_view line) {
     return fields;
 }
 
-std::vector<Record> read_records(const std::string& path) {
+std::string read_whole_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    std::vector<Record> records;
-    if (!in) return records;
+    if (!in) return {};
     std::stringstream content;
     content << in.rdbuf();
-    const std::string text = content.str();
+    return content.str();
+}
+
+std::vector<Record> read_records(const std::string& path) {
+    std::vector<Record> records;
+    const std::string text = read_whole_file(path);
     std::size_t start = 0;
     for (std::size_t end = text.find('\n'); end != std::string::npos; end = text.find('\n', start)) {
         records.push_back(decode_record(std::string_view(text).substr(start, end - start)));

@@ -17,6 +17,10 @@ using Record = std::vector<std::string>;
 std::string encode_record(const Record& fields);
 Record decode_record(std::string_view line);
 
+// The whole content of a file, byte for byte; empty if it is missing or
+// cannot be read.
+std::string read_whole_file(const std::string& path);
+
 // The complete records of a file; a last line without its line break (the
 // child died while writing it) is left out. A missing file gives none.
 std::vector<Record> read_records(const std::string& path);

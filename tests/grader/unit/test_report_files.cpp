@@ -3,22 +3,14 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "grader/exercises.h"
+#include "grader/protocol.h"
 #include "grader/report.h"
 
 using namespace rt::grader;
 
 namespace {
-
-std::string read_all(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 GradingReport sample_report() {
     GradingReport report;
@@ -48,7 +40,7 @@ TEST_SUITE("report files") {
         const std::string path = (std::filesystem::temp_directory_path() / "grader-results-test.json").string();
         const GradingReport report = sample_report();
         write_gradescope_json(path, &report, "");
-        const std::string json = read_all(path);
+        const std::string json = read_whole_file(path);
         CHECK(json.find("\"score\": 2,") != std::string::npos);
         CHECK(json.find("\"execution_time\": 0.25") != std::string::npos);
         CHECK(json.find("hits \\\"at\\\" <t>") != std::string::npos);
@@ -62,7 +54,7 @@ TEST_SUITE("report files") {
     TEST_CASE("results.json when grading could not start") {
         const std::string path = (std::filesystem::temp_directory_path() / "grader-results-error.json").string();
         write_gradescope_json(path, nullptr, "the reference image x.png is missing");
-        const std::string json = read_all(path);
+        const std::string json = read_whole_file(path);
         CHECK(json.find("\"score\": 0") != std::string::npos);
         CHECK(json.find("\"output\": \"the reference image x.png is missing\"") != std::string::npos);
         CHECK(json.find("\"tests\": [\n  ]") != std::string::npos);
@@ -73,7 +65,7 @@ TEST_SUITE("report files") {
         const std::string path = (std::filesystem::temp_directory_path() / "grader-junit-test.xml").string();
         const GradingReport report = sample_report();
         write_junit_xml(path, &report, "");
-        const std::string xml = read_all(path);
+        const std::string xml = read_whole_file(path);
         CHECK(xml.find("<?xml version=\"1.0\" encoding=\"UTF-8\"?>") == 0);
         CHECK(xml.find("tests=\"4\" failures=\"2\" errors=\"1\"") != std::string::npos);
         CHECK(xml.find("name=\"hits &quot;at&quot; &lt;t&gt; (ex02.head_on)\"") != std::string::npos);

@@ -5,25 +5,17 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "grader/exercises.h"
 #include "grader/messages.h"
+#include "grader/protocol.h"
 #include "grader/report.h"
 #include "grader/robustness.h"
 
 using namespace rt::grader;
 
 namespace {
-
-std::string read_all(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 rt::stress::CaseResult far_sphere(bool passed) {
     rt::stress::CaseResult c;
@@ -161,7 +153,7 @@ TEST_SUITE("robustness") {
         const GradingReport report = one_passed_check();
         const RobustnessReport lesson = sample_lesson();
         write_gradescope_json(path, &report, "", &lesson);
-        const std::string json = read_all(path);
+        const std::string json = read_whole_file(path);
         CHECK(json.find("\"score\": 10,") != std::string::npos);
         const std::regex lesson_test(R"("score": 0, "max_score": 0, "status": "passed"[^\n]*"tags": \["robustness")");
         const auto count = std::distance(std::sregex_iterator(json.begin(), json.end(), lesson_test), std::sregex_iterator());
@@ -179,13 +171,13 @@ TEST_SUITE("robustness") {
         const GradingReport report = one_passed_check();
         RobustnessReport lesson = sample_lesson();
         write_junit_xml(path, &report, "", &lesson);
-        std::string xml = read_all(path);
+        std::string xml = read_whole_file(path);
         CHECK(xml.find("<testsuite name=\"robustness\" tests=\"3\" failures=\"0\" errors=\"0\">") != std::string::npos);
         CHECK(xml.find("<system-out>fragile: hit or miss wrong") != std::string::npos);
         lesson.groups[1].state = LessonGroup::State::crashed;
         lesson.groups[1].message = "in the stress cases: the program crashed: SIGSEGV";
         write_junit_xml(path, &report, "", &lesson);
-        xml = read_all(path);
+        xml = read_whole_file(path);
         CHECK(xml.find("<testsuite name=\"robustness\" tests=\"3\" failures=\"0\" errors=\"1\">") != std::string::npos);
         CHECK(xml.find("<error type=\"crashed\" message=\"in the stress cases: the program crashed: SIGSEGV\"") != std::string::npos);
         std::filesystem::remove(path);
