@@ -92,27 +92,24 @@ private:
 
     int store(int i, int j, const Vec3& raw) const {
         std::uint8_t* out = image_.pixel(i, j);
-        if (exposure_) {
-            // The same values as below, without three calls of exp() (the
-            // exposed colour is NaN exactly when the raw one is).
-            if (std::isnan(raw.x) || std::isnan(raw.y) || std::isnan(raw.z)) {
-                out[0] = 255, out[1] = 0, out[2] = 255;
-                return 1;
-            }
-            out[0] = exposure_->level(raw.x);
-            out[1] = exposure_->level(raw.y);
-            out[2] = exposure_->level(raw.z);
-            return 0;
-        }
-        const Vec3 color = expose(raw, scene_.photo_exposure);
+        // With the table (a positive exposure) the exposed colour is NaN
+        // exactly when the raw one is, and the table gives the 8-bit values
+        // of expose() and to_8bit() without three calls of exp().
+        const Vec3 color = exposure_ ? raw : expose(raw, scene_.photo_exposure);
         if (std::isnan(color.x) || std::isnan(color.y) || std::isnan(color.z)) {
             // Magenta stands out in any scene: the grader and render report it too.
             out[0] = 255, out[1] = 0, out[2] = 255;
             return 1;
         }
-        out[0] = to_8bit(color.x);
-        out[1] = to_8bit(color.y);
-        out[2] = to_8bit(color.z);
+        if (exposure_) {
+            out[0] = exposure_->level(color.x);
+            out[1] = exposure_->level(color.y);
+            out[2] = exposure_->level(color.z);
+        } else {
+            out[0] = to_8bit(color.x);
+            out[1] = to_8bit(color.y);
+            out[2] = to_8bit(color.z);
+        }
         return 0;
     }
 

@@ -58,14 +58,17 @@ std::vector<unsigned char> zlib_compress(const unsigned char* data, std::size_t 
     const std::size_t pieces = std::clamp<std::size_t>(size / min_piece, 1, std::size_t(threads));
     const std::size_t piece_size = (size + pieces - 1) / pieces;
 
+    // Piece k: data[begin(k) .. begin(k) + length(k)).
+    auto begin = [&](std::size_t k) { return std::min(size, k * piece_size); };
+    auto length = [&](std::size_t k) { return std::min(size, begin(k) + piece_size) - begin(k); };
+
     std::vector<std::vector<unsigned char>> compressed(pieces);
     std::vector<uLong> checksums(pieces);
     std::vector<std::exception_ptr> failures(pieces);
     auto work = [&](std::size_t k) {
         try {
-            const std::size_t begin = std::min(size, k * piece_size), end = std::min(size, begin + piece_size);
-            compressed[k] = deflate_piece(data + begin, end - begin, k + 1 == pieces);
-            checksums[k] = adler32(adler32(0, nullptr, 0), data + begin, uInt(end - begin));
+            compressed[k] = deflate_piece(data + begin(k), length(k), k + 1 == pieces);
+            checksums[k] = adler32(adler32(0, nullptr, 0), data + begin(k), uInt(length(k)));
         } catch (...) {
             failures[k] = std::current_exception();
         }
@@ -88,10 +91,7 @@ std::vector<unsigned char> zlib_compress(const unsigned char* data, std::size_t 
     // The stream: a two-byte header (deflate, 32 KiB window, fastest level),
     // the pieces, and the Adler-32 checksum of all the data, high byte first.
     uLong checksum = checksums[0];
-    for (std::size_t k = 1; k < pieces; ++k) {
-        const std::size_t begin = std::min(size, k * piece_size), end = std::min(size, begin + piece_size);
-        checksum = adler32_combine(checksum, checksums[k], z_off_t(end - begin));
-    }
+    for (std::size_t k = 1; k < pieces; ++k) checksum = adler32_combine(checksum, checksums[k], z_off_t(length(k)));
     std::size_t total = 2 + 4;
     for (const auto& piece : compressed) total += piece.size();
     std::vector<unsigned char> stream;
