@@ -369,6 +369,25 @@ CaseResult shadow_case(const std::string& name, const std::string& what, void (*
     return r;
 }
 
+// A mirror case: `once` makes one random mirror setup and returns how many
+// of its bounces met their own surface again, or -1 if it had to be skipped.
+CaseResult mirror_case(const std::string& name, const std::string& what, const std::string& criterion,
+                       int (*once)(Random&, long long&), long long trials, std::uint64_t seed) {
+    CaseResult r;
+    r.name = name;
+    r.what = what;
+    r.criterion = criterion;
+    Random rng(seed);
+    r.spawned = r.reintersections = 0;
+    for (long long k = 0; k < trials; ++k) {
+        const int outcome = once(rng, r.nan_results);
+        if (outcome < 0) ++r.skipped;
+        else ++r.spawned, r.reintersections += outcome;
+    }
+    r.trials = trials;
+    return r;
+}
+
 }  // namespace
 
 Report run_scene_cases(const std::string& name, const Options& options) {
@@ -387,18 +406,10 @@ Report run_scene_cases(const std::string& name, const Options& options) {
     report.cases.push_back(shadow_case("coincident surfaces", "box resting on a plane, sphere touching it, points 1e-9..0.1 from contact",
                                        shadow_coincident, n, options.seed * 1000 + ++id));
     {
-        CaseResult r;
-        r.name = "mirror re-intersection";
-        r.what = "mirror sphere, plane or box (1e-8..1e8, up to 1e7 from the origin), rays down to grazing, box edges";
-        r.criterion = "no mirror ray meets the surface it leaves; no NaN";
-        Random rng(options.seed * 1000 + ++id);
-        r.spawned = r.reintersections = 0;
-        for (long long k = 0; k < n; ++k) {
-            const int outcome = mirror_once(rng, r.nan_results);
-            if (outcome < 0) ++r.skipped;
-            else ++r.spawned, r.reintersections += outcome;
-        }
-        r.trials = n;
+        CaseResult r = mirror_case(
+            "mirror re-intersection",
+            "mirror sphere, plane or box (1e-8..1e8, up to 1e7 from the origin), rays down to grazing, box edges",
+            "no mirror ray meets the surface it leaves; no NaN", mirror_once, n, options.seed * 1000 + ++id);
         r.passed = r.reintersections == 0 && r.nan_results == 0;
         if (!r.passed)
             r.why = std::to_string(r.reintersections) + " mirror rays met their own surface again. The hit point is rounded "
@@ -407,18 +418,11 @@ Report run_scene_cases(const std::string& name, const Options& options) {
         report.cases.push_back(r);
     }
     {
-        CaseResult r;
-        r.name = "mirror two spheres";
-        r.what = "two mirror spheres 1e-6..1 radii apart, up to 5 bounces, compared with the oracle's exact path";
-        r.criterion = "the same end of the path as the oracle (re-intersections would end it early); no NaN";
-        Random rng(options.seed * 1000 + ++id);
-        r.spawned = r.reintersections = 0;
-        for (long long k = 0; k < n; ++k) {
-            const int outcome = two_spheres_once(rng, r.nan_results);
-            if (outcome < 0) ++r.skipped;
-            else ++r.spawned, r.reintersections += outcome;
-        }
-        r.trials = n;
+        CaseResult r = mirror_case(
+            "mirror two spheres",
+            "two mirror spheres 1e-6..1 radii apart, up to 5 bounces, compared with the oracle's exact path",
+            "the same end of the path as the oracle (re-intersections would end it early); no NaN", two_spheres_once,
+            n, options.seed * 1000 + ++id);
         r.passed = r.reintersections * 50000 <= r.spawned && r.nan_results == 0;
         if (!r.passed) r.why = std::to_string(r.reintersections) + " bounce paths ended differently from the exact one.";
         report.cases.push_back(r);
