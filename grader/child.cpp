@@ -134,18 +134,7 @@ int run_render_child(const std::string& scene_name, const std::string& result_pa
     scene.camera = scene.camera.with_resolution(grading_width, grading_height);
     writer.write({"image", scene_name, std::to_string(grading_width), std::to_string(grading_height)});
     CheckedRender render;
-    try {
-        render = render_checked(scene);
-    } catch (const std::bad_alloc&) {
-        writer.write({"exception", "std::bad_alloc"});
-        return 1;
-    } catch (const std::exception& error) {
-        writer.write({"exception", error.what()});
-        return 1;
-    } catch (...) {
-        writer.write({"exception", "?"});
-        return 1;
-    }
+    if (!run_or_report_exception(writer, [&] { render = render_checked(scene); })) return 1;
     std::ofstream pixels(pixels_path, std::ios::binary | std::ios::trunc);
     pixels.write(reinterpret_cast<const char*>(render.image.rgb.data()), std::streamsize(render.image.rgb.size()));
     pixels.close();

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,5 +39,23 @@ public:
 private:
     std::FILE* file_;
 };
+
+// In a child: runs work(); if it throws, writes the record
+// {"exception", what} (the grader turns it into a message for the student)
+// and returns false.
+template <class Work>
+bool run_or_report_exception(RecordWriter& writer, Work&& work) {
+    try {
+        work();
+        return true;
+    } catch (const std::bad_alloc&) {
+        writer.write({"exception", "std::bad_alloc"});
+    } catch (const std::exception& error) {
+        writer.write({"exception", error.what()});
+    } catch (...) {
+        writer.write({"exception", "?"});
+    }
+    return false;
+}
 
 }  // namespace rt::grader

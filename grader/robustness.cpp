@@ -197,19 +197,11 @@ int run_robustness_child(const std::string& group, const std::string& result_pat
     options.trials = robustness_trials;
     options.seed = seed;
     stress::Report report;
-    try {
+    const bool finished = run_or_report_exception(writer, [&] {
         if (group == "scenes") report = stress::run_scene_cases("your code", options);
         else report = stress::run_kernel_cases(group_kernels(group), options);
-    } catch (const std::bad_alloc&) {
-        writer.write({"exception", "std::bad_alloc"});
-        return 1;
-    } catch (const std::exception& error) {
-        writer.write({"exception", error.what()});
-        return 1;
-    } catch (...) {
-        writer.write({"exception", "?"});
-        return 1;
-    }
+    });
+    if (!finished) return 1;
     for (const stress::CaseResult& c : report.cases) writer.write(encode_case(c));
     writer.write({"done"});
     return 0;
