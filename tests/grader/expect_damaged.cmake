@@ -3,21 +3,14 @@
 # written in every case.
 #   DAMAGE SOURCE TARGET MODE PROGRAM ARGS EXIT_CODE REGEX
 cmake_minimum_required(VERSION 3.25)  # string(JSON), IN_LIST
+include(${CMAKE_CURRENT_LIST_DIR}/../run_and_expect.cmake)
 execute_process(COMMAND ${DAMAGE} ${SOURCE} ${TARGET} ${MODE} RESULT_VARIABLE damaged)
 if(NOT damaged EQUAL 0)
   message(FATAL_ERROR "could not prepare the damaged references (${damaged})")
 endif()
 file(REMOVE results.json)
 string(REPLACE "|" ";" ARGS "${ARGS}")
-execute_process(COMMAND ${PROGRAM} ${ARGS} --references ${TARGET} --json results.json
-  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
-set(all "${out}${err}")
-if(NOT "${code}" STREQUAL "${EXIT_CODE}")
-  message(FATAL_ERROR "expected exit code ${EXIT_CODE}, got '${code}'. Output:\n${all}")
-endif()
-if(NOT all MATCHES "${REGEX}")
-  message(FATAL_ERROR "output does not match '${REGEX}':\n${all}")
-endif()
+rt_run_and_expect(60 ${ARGS} --references ${TARGET} --json results.json)
 if(NOT EXISTS results.json)
   message(FATAL_ERROR "results.json was not written")
 endif()

@@ -9,17 +9,10 @@
 #   REGEX        (optional) must match the printed report
 # The results file is written into the working directory as results.json.
 cmake_minimum_required(VERSION 3.25)  # string(JSON), IN_LIST
+include(${CMAKE_CURRENT_LIST_DIR}/../run_and_expect.cmake)
 file(REMOVE results.json)
 string(REPLACE "|" ";" ARGS "${ARGS}")
-execute_process(COMMAND ${PROGRAM} ${ARGS} --json results.json
-  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
-set(all "${out}${err}")
-if(NOT "${code}" STREQUAL "${EXIT_CODE}")
-  message(FATAL_ERROR "expected exit code ${EXIT_CODE}, got '${code}'. Output:\n${all}")
-endif()
-if(REGEX AND NOT all MATCHES "${REGEX}")
-  message(FATAL_ERROR "the report does not match '${REGEX}':\n${all}")
-endif()
+rt_run_and_expect(120 ${ARGS} --json results.json)
 if(NOT EXISTS results.json)
   message(FATAL_ERROR "results.json was not written. Output:\n${all}")
 endif()
