@@ -75,11 +75,34 @@ foreach(file IN LISTS RT_EXERCISE_FILES)
   endif()
 endforeach()
 list(TRANSFORM RT_EXERCISE_FILES PREPEND ${RT_STUDENT_PATH}/ OUTPUT_VARIABLE RT_STUDENT_SOURCES)
+# The student's files see only the contract: a copy of core/'s headers is
+# their one include folder (not the project folder, where reference/ and
+# the grader live), and tools/check_student_includes.cmake refuses a file
+# that includes anything else of the project (e.g. "../reference/sphere.cpp").
+file(GLOB RT_CONTRACT_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.h)
+foreach(header IN LISTS RT_CONTRACT_HEADERS)
+  get_filename_component(name ${header} NAME)
+  configure_file(${header} ${CMAKE_BINARY_DIR}/contract/core/${name} COPYONLY)
+endforeach()
 add_library(rt_student OBJECT ${RT_STUDENT_SOURCES})
-target_link_libraries(rt_student PUBLIC rt_core)
+target_include_directories(rt_student PRIVATE ${CMAKE_BINARY_DIR}/contract)
 if(NOT MSVC)
   # The stubs do not use their arguments yet; that is no mistake of the student.
   target_compile_options(rt_student PRIVATE -Wno-unused-parameter)
+  set(stamps "")
+  foreach(source IN LISTS RT_STUDENT_SOURCES)
+    get_filename_component(name ${source} NAME_WE)
+    set(stamp ${CMAKE_BINARY_DIR}/contract/checked-${name}.stamp)
+    add_custom_command(OUTPUT ${stamp}
+      COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DSOURCE=${source}
+        -DCONTRACT=${CMAKE_BINARY_DIR}/contract "-DSYSTEM=${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}" -DSTAMP=${stamp}
+        -P ${PROJECT_SOURCE_DIR}/tools/check_student_includes.cmake
+      DEPENDS ${source} ${PROJECT_SOURCE_DIR}/tools/check_student_includes.cmake
+      COMMENT "Checking what ${name}.cpp includes" VERBATIM)
+    list(APPEND stamps ${stamp})
+  endforeach()
+  add_custom_target(rt_student_includes DEPENDS ${stamps})
+  add_dependencies(rt_student rt_student_includes)
 endif()
 message(STATUS "Student code: ${RT_STUDENT_PATH}")
 

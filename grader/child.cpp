@@ -1,5 +1,5 @@
 // The doctest side of the child: a reporter that turns doctest's events into
-// records, and the render child.
+// records, one worker per check.
 #include "grader/child.h"
 
 #include <doctest/doctest.h>
@@ -9,11 +9,9 @@
 #include <optional>
 #include <string_view>
 
-#include "core/scene_registry.h"
 #include "grader/check_support.h"
-#include "grader/exercises.h"
 #include "grader/protocol.h"
-#include "grader/render_check.h"
+#include "grader/worker/link.h"
 
 namespace rt::grader {
 
@@ -45,13 +43,25 @@ struct GraderReporter : doctest::IReporter {
         failure_.reset();
         exception_.reset();
         take_failure();  // nothing from an earlier check may leak into this one
-        if (record_writer != nullptr) record_writer->write({"start", name_});
+        if (record_writer == nullptr) return;
+        WorkerLink::get().begin_check();
+        record_writer->write({"start", name_});
     }
     void test_case_reenter(const doctest::TestCaseData&) override {}
 
     void test_case_end(const doctest::CurrentTestCaseStats& stats) override {
         if (record_writer == nullptr) return;
-        if (exception_) record_writer->write({"exception", name_, *exception_});
+        const CheckWork work = WorkerLink::get().end_check();
+        for (const auto& [function, timing] : work.timing)
+            record_writer->write({"timing", name_, function, std::to_string(timing.calls), std::to_string(timing.seconds)});
+        if (!work.output.text.empty() || work.output.dropped > 0)
+            record_writer->write({"output", name_, work.output.text, std::to_string(work.output.dropped)});
+        // The worker's trouble decides: the check's own verdict may only
+        // say that the call threw WorkerLost.
+        if (work.trouble)
+            record_writer->write({"trouble", name_, std::string(trouble_kind_name(work.trouble->kind)),
+                                  work.trouble->function, work.trouble->detail});
+        else if (exception_) record_writer->write({"exception", name_, *exception_});
         else if (failure_) record_writer->write({"fail", name_, failure_->hint, failure_->details});
         else if (stats.failure_flags != 0 || stats.numAssertsFailedCurrentTest > 0)
             record_writer->write({"fail", name_, "common.hint.none", "failed"});
@@ -111,7 +121,9 @@ std::vector<std::string> list_checks(const std::string& exercise_id) {
     return names;
 }
 
-int run_unit_child(const std::string& exercise_id, const std::vector<std::string>& only, const std::string& result_path) {
+int run_unit_child(const std::string& exercise_id, const std::vector<std::string>& only, const std::string& result_path,
+                   const std::string& worker, const WorkerLimits& limits) {
+    WorkerLink::configure(worker, limits);
     RecordWriter writer(result_path);
     record_writer = &writer;
     doctest::Context context;
@@ -121,30 +133,6 @@ int run_unit_child(const std::string& exercise_id, const std::vector<std::string
     writer.write({"done"});
     record_writer = nullptr;
     return 0;
-}
-
-int run_render_child(const std::string& scene_name, const std::string& result_path, const std::string& pixels_path) {
-    RecordWriter writer(result_path);
-    const SceneInfo* info = find_scene(scene_name);
-    if (info == nullptr) {
-        writer.write({"exception", "unknown scene " + scene_name});
-        return 1;
-    }
-    Scene scene = info->make({});
-    scene.camera = scene.camera.with_resolution(grading_width, grading_height);
-    writer.write({"image", scene_name, std::to_string(grading_width), std::to_string(grading_height)});
-    CheckedRender render;
-    if (!run_or_report_exception(writer, [&] { render = render_checked(scene); })) return 1;
-    std::ofstream pixels(pixels_path, std::ios::binary | std::ios::trunc);
-    pixels.write(reinterpret_cast<const char*>(render.image.rgb.data()), std::streamsize(render.image.rgb.size()));
-    pixels.close();
-    writer.write({"colours", std::to_string(render.nan_pixels), std::to_string(render.infinite_pixels),
-                  std::to_string(render.first_bad_row), std::to_string(render.first_bad_column),
-                  show_vector(render.first_bad_colour)});
-    writer.write({"coverage", std::to_string(render.coverage[0]), std::to_string(render.coverage[1]),
-                  std::to_string(render.coverage[2]), std::to_string(render.coverage[3])});
-    writer.write({"done"});
-    return pixels ? 0 : 1;
 }
 
 }  // namespace rt::grader

@@ -1,12 +1,14 @@
-// The grader's child processes: the only place where student code runs.
-//
-// The grader starts itself again with an internal option for each
-// exercise's unit checks (a doctest suite: ex02, ex04, ...) and for each
-// scene to render; the child writes what happened as records (protocol.h).
+// The unit-check child: the grader starts itself again with an internal
+// option for each exercise's unit checks (a doctest suite: ex02, ex04, ...),
+// so that the exercises are checked side by side. It holds no student code
+// either: each check's calls go to a worker of its own (worker/link.h). The
+// child writes what happened as records (protocol.h).
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "grader/worker/worker_process.h"
 
 namespace rt::grader {
 
@@ -14,14 +16,12 @@ namespace rt::grader {
 // Lists them without running them (safe in the grader itself).
 std::vector<std::string> list_checks(const std::string& exercise_id);
 
-// Runs the checks `only` (names) of the suite. Records:
-//   start NAME | pass NAME | fail NAME HINT DETAILS | exception NAME WHAT | done
-int run_unit_child(const std::string& exercise_id, const std::vector<std::string>& only, const std::string& result_path);
-
-// Renders the scene at the grading size; writes the pixels (raw 8-bit RGB,
-// row by row) to pixels_path. Records:
-//   image SCENE W H | colours NAN INF ROW COLUMN COLOUR | coverage N0 N1 N2 N3 | done
-//   exception WHAT  (when the student code threw)
-int run_render_child(const std::string& scene, const std::string& result_path, const std::string& pixels_path);
+// Runs the checks `only` (names) of the suite, each with a fresh worker
+// (the program `worker`, with `limits`). Records:
+//   start NAME | timing NAME FUNCTION CALLS SECONDS | output NAME TEXT DROPPED |
+//   pass NAME | fail NAME HINT DETAILS | exception NAME WHAT |
+//   trouble NAME KIND FUNCTION DETAIL | done
+int run_unit_child(const std::string& exercise_id, const std::vector<std::string>& only, const std::string& result_path,
+                   const std::string& worker, const WorkerLimits& limits);
 
 }  // namespace rt::grader

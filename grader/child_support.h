@@ -8,6 +8,8 @@
 #include <string_view>
 
 #include "grader/process.h"
+#include "grader/worker/link.h"
+#include "grader/worker/worker_process.h"
 
 namespace rt::grader {
 
@@ -29,8 +31,28 @@ std::string with_hint(const std::string& details, std::string_view hint);
 // The hint for a crash or a time-out (kind "crash" or "timeout") in an
 // exercise: its own, if the catalogue has one, else the common one.
 std::string trouble_hint(std::string_view exercise_id, std::string_view kind);
-// "\nYour program printed: ..." with the end of the child's log; "" if it printed nothing.
-std::string printed_output(const std::string& log);
+// "\nYour program printed: ..." with the start of what the student's code
+// printed (valid UTF-8, at most a few hundred bytes); "" if it printed nothing.
+std::string printed_output(const WorkerOutput& output);
+std::string printed_output(const std::string& text, std::size_t dropped);
+
+// A worker's trouble in words: the message (what happened, and in which
+// function) and the hint; timed_out for the two time limits.
+struct TroubleText {
+    bool timed_out = false;
+    bool not_run = false;
+    std::string hint;     // catalogue key
+    std::string message;  // with the hint
+};
+// `exercise_id` chooses an exercise's own hint for crashes and time-outs.
+// Throws std::runtime_error for a worker that could not be started at all
+// (a fault of the grader's installation, not of the student).
+TroubleText trouble_text(const WorkerTrouble& trouble, std::string_view exercise_id, const ChildLimits& limits);
+
+// The limits of a worker from the grader's --timeout and --memory: the
+// time limit is processor time (it does not depend on how busy the machine
+// is); the real-time limit only catches a worker that waits or sleeps.
+WorkerLimits worker_limits(const ChildLimits& limits);
 // "the program crashed: SIGSEGV, segmentation fault: ..."
 std::string crash_text(const ChildOutcome& outcome);
 // "your code threw an exception: ...", or the memory limit for std::bad_alloc.

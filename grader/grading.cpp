@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,9 @@
 #include "grader/protocol.h"
 #include "grader/references.h"
 #include "grader/render_check.h"
+#include "grader/worker/render_answer.h"
+#include "grader/worker/wire.h"
+#include "grader/worker/worker_process.h"
 
 namespace fs = std::filesystem;
 
@@ -78,17 +82,25 @@ struct UnitRun {
         return r;
     }
 
-    // One child runs the checks `names`; returns false if it did not get through all of them.
-    bool run_once(const std::vector<std::string>& names, int attempt, bool& timed_out) {
-        const std::string tag = std::string(exercise.id) + "-" + std::to_string(attempt);
+    // One child runs the checks `names`; returns false if it did not get
+    // through all of them. The child is the grader itself (no student code):
+    // a crash of the student's code ends only that check's worker, and the
+    // child reports it as a "trouble" record.
+    void run_checks(const std::vector<std::string>& names) {
+        const std::string tag(exercise.id);
         const std::string records = work.file(tag + ".txt"), log = work.file(tag + ".log");
         std::string only;
         for (const std::string& n : names) only += (only.empty() ? "" : ",") + n;
-        const ChildOutcome outcome = run_child(settings.program,
-                                               {"--internal-child", "unit", std::string(exercise.id), "--result", records,
-                                                "--only", only, "--lang", std::string(language_code(current_language())),
-                                                "--seed", std::to_string(settings.seed)},
-                                               settings.limits, log);
+        // The child waits for at most one worker at a time, each bounded by its limits.
+        ChildLimits child_limits = settings.limits;
+        child_limits.timeout_seconds = double(names.size() + 1) * (worker_limits(settings.limits).wall_seconds + 1.0);
+        const ChildOutcome outcome = run_child(
+            settings.program,
+            {"--internal-child", "unit", std::string(exercise.id), "--result", records, "--only", only, "--lang",
+             std::string(language_code(current_language())), "--seed", std::to_string(settings.seed), "--worker",
+             settings.worker, "--timeout", seconds_text(settings.limits.timeout_seconds), "--memory",
+             std::to_string(settings.limits.memory_mb)},
+            child_limits, log);
         if (outcome.kind == ChildOutcome::Kind::failed_to_start) throw std::runtime_error(outcome.error);
         std::string running;
         bool finished = false;
@@ -97,47 +109,39 @@ struct UnitRun {
             if (r[0] == "start" && r.size() >= 2) running = r[1];
             else if (r[0] == "done") finished = true;
             else if (r[0] == "pass" && r.size() >= 2) result(r[1]).outcome = Outcome::passed, running.clear();
+            else if (r[0] == "output" && r.size() >= 4)
+                result(r[1]).printed = printed_output(r[2], std::size_t(std::strtoull(r[3].c_str(), nullptr, 10)));
             else if (r[0] == "fail" && r.size() >= 4) {
                 CheckResult& c = result(r[1]);
-                c.outcome = Outcome::failed, c.hint = r[2], c.message = with_hint(r[3], c.hint);
+                c.outcome = Outcome::failed, c.hint = r[2], c.message = with_hint(r[3], c.hint) + c.printed;
                 running.clear();
             } else if (r[0] == "exception" && r.size() >= 3) {
                 CheckResult& c = result(r[1]);
                 c.outcome = Outcome::crashed, c.hint = "common.hint.exception";
-                c.message = with_hint(exception_text(r[2], settings.limits), c.hint) + printed_output(log);
+                c.message = with_hint(exception_text(r[2], settings.limits), c.hint) + c.printed;
+                running.clear();
+            } else if (r[0] == "trouble" && r.size() >= 5) {
+                const auto kind = trouble_kind_from_name(r[2]);
+                if (!kind) continue;
+                CheckResult& c = result(r[1]);
+                const TroubleText text = trouble_text({*kind, r[3], r[4]}, exercise.id, settings.limits);
+                c.outcome = text.not_run ? Outcome::not_run : text.timed_out ? Outcome::timed_out : Outcome::crashed;
+                c.hint = text.hint;
+                c.message = text.message + c.printed;
                 running.clear();
             }
         }
-        timed_out = outcome.kind == ChildOutcome::Kind::timed_out;
-        if (finished && outcome.kind == ChildOutcome::Kind::exited) return true;
-        // The child ended in the middle of a check: that check is the culprit.
-        if (running.empty()) running = names.front();
-        CheckResult& culprit = result(running);
-        if (timed_out) {
-            culprit.outcome = Outcome::timed_out, culprit.hint = trouble_hint(exercise.id, "timeout");
-            culprit.message = tr("ui.timed_out", {{"seconds", seconds_text(settings.limits.timeout_seconds)}});
-        } else if (outcome.kind == ChildOutcome::Kind::crashed) {
-            culprit.outcome = Outcome::crashed, culprit.hint = trouble_hint(exercise.id, "crash");
-            culprit.message = crash_text(outcome);
-        } else {
-            culprit.outcome = Outcome::crashed, culprit.hint = "common.hint.exit";
-            culprit.message = tr("ui.exited", {{"code", std::to_string(outcome.exit_code)}});
-        }
-        culprit.message = with_hint(culprit.message, culprit.hint) + printed_output(log);
-        return false;
+        if (finished && outcome.kind == ChildOutcome::Kind::exited) return;
+        // The child itself ended in the middle of a check: a fault of the
+        // grader, not of the student's code (which runs only in workers).
+        throw std::runtime_error("the unit-check child of " + std::string(exercise.id) + " ended unexpectedly" +
+                                 (outcome.kind == ChildOutcome::Kind::crashed ? " (" + outcome.crash_name + ")" : "") +
+                                 (running.empty() ? "" : " during " + running));
     }
 
     // `names`: the checks of the exercise (list_checks; not thread-safe, so the caller lists them).
     std::vector<CheckResult> run(const std::vector<std::string>& names) {
-        std::vector<std::string> remaining = names;
-        int timeouts = 0;
-        for (int attempt = 0; !remaining.empty(); ++attempt) {
-            bool timed_out = false;
-            const bool complete = run_once(remaining, attempt, timed_out);
-            std::erase_if(remaining, [&](const std::string& n) { return done.count(n) != 0; });
-            if (complete) break;
-            if (timed_out && ++timeouts >= 2) break;  // do not wait for every endless loop
-        }
+        run_checks(names);
         std::vector<CheckResult> results;
         for (const std::string& name : names) {
             const bool ran = done.count(name) != 0;
@@ -150,58 +154,6 @@ struct UnitRun {
 };
 
 // ---- image checks -----------------------------------------------------------------
-
-struct RenderResult {
-    bool ok = false;
-    Outcome outcome = Outcome::crashed;  // when !ok
-    std::string message;                 // when !ok
-    CheckedRender render;
-};
-
-RenderResult render_in_child(const GradingSettings& settings, const WorkFolder& work, const std::string& scene) {
-    const std::string records = work.file("render-" + scene + ".txt"), log = work.file("render-" + scene + ".log");
-    const std::string pixels = work.file("render-" + scene + ".rgb");
-    const ChildOutcome outcome =
-        run_child(settings.program, {"--internal-child", "render", scene, "--result", records, "--pixels", pixels},
-                  settings.limits, log);
-    if (outcome.kind == ChildOutcome::Kind::failed_to_start) throw std::runtime_error(outcome.error);
-    RenderResult result;
-    bool finished = false;
-    for (const Record& r : read_records(records)) {
-        if (r.empty()) continue;
-        if (r[0] == "done") finished = true;
-        else if (r[0] == "exception" && r.size() >= 2) result.message = exception_text(r[1], settings.limits);
-        else if (r[0] == "colours" && r.size() >= 6) {
-            result.render.nan_pixels = std::stoll(r[1]), result.render.infinite_pixels = std::stoll(r[2]);
-            result.render.first_bad_row = std::stoi(r[3]), result.render.first_bad_column = std::stoi(r[4]);
-        } else if (r[0] == "coverage" && r.size() >= 5) {
-            for (std::size_t k = 0; k < 4; ++k) result.render.coverage[k] = std::stoll(r[k + 1]);
-        }
-    }
-    const std::string what = tr("ui.rendering", {{"scene", scene}});
-    if (outcome.kind == ChildOutcome::Kind::timed_out) {
-        result.outcome = Outcome::timed_out;
-        result.message = what + ": " + tr("ui.timed_out", {{"seconds", seconds_text(settings.limits.timeout_seconds)}});
-        result.message = with_hint(result.message, "common.hint.timeout") + printed_output(log);
-        return result;
-    }
-    if (outcome.kind == ChildOutcome::Kind::crashed) {
-        result.message = with_hint(what + ": " + crash_text(outcome), "common.hint.crash") + printed_output(log);
-        return result;
-    }
-    if (!result.message.empty() || !finished || outcome.exit_code != 0) {
-        if (result.message.empty()) result.message = tr("ui.exited", {{"code", std::to_string(outcome.exit_code)}});
-        result.message = with_hint(what + ": " + result.message, "common.hint.exception") + printed_output(log);
-        return result;
-    }
-    Image image(grading_width, grading_height);
-    std::ifstream in(pixels, std::ios::binary);
-    in.read(reinterpret_cast<char*>(image.rgb.data()), std::streamsize(image.rgb.size()));
-    if (in.gcount() != std::streamsize(image.rgb.size())) throw std::runtime_error("the render of " + scene + " is incomplete");
-    result.render.image = std::move(image);
-    result.ok = true;
-    return result;
-}
 
 // "your sphere covers 1 204 pixels, the reference 3 318" for each kind of
 // object whose silhouette differs by more than the tolerance allows.
@@ -255,7 +207,7 @@ void remove_pictures(const std::string& folder, const std::string& scene) {
     }
 }
 
-void judge_image(CheckResult& check, const RenderResult& rendered, const ScenePictures& pictures,
+void judge_image(CheckResult& check, const WorkerRender& rendered, const ScenePictures& pictures,
                  const ManifestEntry& entry) {
     check.pictures = pictures.paths;
     const Comparison& c = pictures.comparison;
@@ -445,7 +397,7 @@ ImageChecks plan_image_checks(const std::vector<int>& requested, const std::map<
 
 // Renders the scene (unless every check of it waits), writes its pictures
 // and judges its checks.
-void run_scene(const GradingSettings& settings, const WorkFolder& work, const References& refs, const std::string& scene,
+void run_scene(const GradingSettings& settings, const References& refs, const std::string& scene,
                std::vector<std::pair<int, CheckResult>>& checks) {
     const bool wanted =
         std::any_of(checks.begin(), checks.end(), [](const auto& c) { return c.second.outcome != Outcome::blocked; });
@@ -453,7 +405,7 @@ void run_scene(const GradingSettings& settings, const WorkFolder& work, const Re
         remove_pictures(settings.output, scene);  // old pictures would show another state of the code
         return;
     }
-    const RenderResult rendered = render_in_child(settings, work, scene);
+    const WorkerRender rendered = render_in_worker(settings, scene);
     ScenePictures pictures;
     if (rendered.ok) pictures = write_pictures(settings.output, scene, rendered.render.image, refs.images.at(scene));
     else remove_pictures(settings.output, scene);
@@ -461,14 +413,53 @@ void run_scene(const GradingSettings& settings, const WorkFolder& work, const Re
         if (check.outcome == Outcome::blocked) continue;
         if (rendered.ok) {
             judge_image(check, rendered, pictures, *refs.manifest.find(scene));
+            check.printed = rendered.printed;
         } else {
-            check.outcome = rendered.outcome, check.message = rendered.message;
-            check.hint = rendered.outcome == Outcome::timed_out ? "common.hint.timeout" : "common.hint.crash";
+            check.outcome = rendered.outcome, check.message = rendered.message, check.hint = rendered.hint;
         }
     }
 }
 
 }  // namespace
+
+// Renders the scene in a worker. Its answer is data: its size and counts
+// are checked before it is used.
+WorkerRender render_in_worker(const GradingSettings& settings, const std::string& scene) {
+    WorkerProcess worker(settings.worker, {"render", scene}, worker_limits(settings.limits), false, wire::max_frame + 4);
+    if (!worker.started()) throw std::runtime_error("cannot start the worker that runs the student's code: " + worker.error());
+    const WorkerEnd end = worker.finish();
+    WorkerRender result;
+    const std::string what = tr("ui.rendering", {{"scene", scene}});
+    const std::string printed = printed_output(worker.output());
+    auto trouble = [&](const WorkerTrouble& t) {
+        const TroubleText text = trouble_text(t, "", settings.limits);
+        result.outcome = text.timed_out ? Outcome::timed_out : Outcome::crashed;
+        result.hint = text.hint;
+        result.message = what + ": " + text.message + printed;
+        return result;
+    };
+    if (end.kind != WorkerEnd::Kind::exited || end.exit_code != 0) return trouble(trouble_from_end(end));
+    const std::string& answers = worker.answers();
+    std::uint32_t size = 0;
+    if (answers.size() >= 4) std::memcpy(&size, answers.data(), 4);
+    if (worker.answers_overflowed() || answers.size() < 4 || answers.size() - 4 != size)
+        return trouble({WorkerTrouble::Kind::malformed, "", "not one whole answer"});
+    wire::RenderAnswer answer;
+    try {
+        answer = wire::decode_render(std::string_view(answers).substr(4), grading_width, grading_height);
+    } catch (const wire::WireError& e) {
+        return trouble({WorkerTrouble::Kind::malformed, "", e.what()});
+    }
+    if (!answer.render) {
+        result.outcome = Outcome::crashed, result.hint = "common.hint.exception";
+        result.message = with_hint(what + ": " + exception_text(answer.exception, settings.limits), result.hint) + printed;
+        return result;
+    }
+    result.render = std::move(*answer.render);
+    result.printed = printed;
+    result.ok = true;
+    return result;
+}
 
 std::map<int, ExerciseResult> check_units(const GradingSettings& settings) {
     std::vector<int> requested = settings.exercises;
@@ -482,6 +473,7 @@ GradingReport grade(const GradingSettings& settings) {
     const auto start = std::chrono::steady_clock::now();
     GradingReport report;
     report.output = settings.output;
+    report.seed = settings.seed;
     std::vector<int> requested = settings.exercises;
     if (requested.empty())
         for (const Exercise& e : exercises()) requested.push_back(e.number);
@@ -497,7 +489,7 @@ GradingReport grade(const GradingSettings& settings) {
     ImageChecks images = plan_image_checks(requested, units);
     std::vector<std::function<void()>> tasks;
     for (auto& [scene, checks] : images) {
-        auto task = [&, &scene = scene, &checks = checks] { run_scene(settings, work, refs, scene, checks); };
+        auto task = [&, &scene = scene, &checks = checks] { run_scene(settings, refs, scene, checks); };
         // The scene with the 100 boxes and the mirrors takes longest: start it first.
         if (scene == "example5") tasks.insert(tasks.begin(), task);
         else tasks.push_back(task);

@@ -9,6 +9,7 @@
 
 #include "grader/exercises.h"
 #include "grader/process.h"
+#include "grader/render_check.h"
 
 namespace rt::grader {
 
@@ -31,6 +32,7 @@ struct CheckResult {
     std::vector<int> blocked_by;
     bool image = false;
     std::vector<std::string> pictures;  // for image checks: render, difference, strip
+    std::string printed;                // what the student's code printed during the check ("" if nothing)
 };
 
 struct ExerciseResult {
@@ -46,7 +48,8 @@ struct ExerciseResult {
 
 struct GradingSettings {
     std::vector<int> exercises;  // what to grade; empty = all
-    std::string program;         // this program (started again for the children)
+    std::string program;         // this program (started again for the unit-check children)
+    std::string worker;          // the program that runs the student's code (grader-worker)
     std::string references;      // folder of the reference images
     std::string output;          // folder for the pictures
     ChildLimits limits;
@@ -57,9 +60,23 @@ struct GradingReport {
     std::vector<ExerciseResult> exercises;  // the requested ones, in the order of the sheets
     std::vector<std::string> warnings;
     std::string output;
+    std::uint64_t seed = 0;  // of the random checks
     double seconds = 0.0;
     bool all_passed() const;
 };
+
+// A graded scene rendered by a worker (grader-worker render SCENE) at the
+// grading size; when !ok, the student's code failed there, and outcome,
+// hint and message say how. Throws std::runtime_error if no worker starts.
+struct WorkerRender {
+    bool ok = false;
+    Outcome outcome = Outcome::crashed;  // when !ok
+    std::string hint;                    // when !ok
+    std::string message;                 // when !ok
+    std::string printed;                 // what the student's code printed while rendering
+    CheckedRender render;
+};
+WorkerRender render_in_worker(const GradingSettings& settings, const std::string& scene);
 
 // Throws ReferenceError when the reference images are unusable and
 // std::runtime_error when the work cannot be done at all (no child starts,

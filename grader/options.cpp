@@ -86,6 +86,7 @@ Options parse_options(int argc, char** argv, bool teacher) {
         else if (a == "--junit") o.junit = value();
         else if (a == "-o" || a == "--output") o.output = value();
         else if (a == "--references") o.references = value();
+        else if (a == "--worker") o.worker = value();
         else if (a == "--timeout") o.timeout_seconds = parse_seconds(a, value());
         else if (a == "--memory") o.memory_mb = parse_count(a, value(), 1 << 20);
         else if (a == "--seed") o.seed = std::uint64_t(parse_count(a, value(), 4294967295LL));
@@ -101,7 +102,6 @@ Options parse_options(int argc, char** argv, bool teacher) {
             o.child_kind = args[++k];
             o.child_target = args[++k];
         } else if (a == "--result") o.result = value();
-        else if (a == "--pixels") o.pixels = value();
         else if (a == "--only") o.only = split_commas(value());
         else if (!a.empty() && a[0] == '-') bad("ui.error.unknown_option", {{"option", a}});
         else add_exercise(o, a);

@@ -23,10 +23,11 @@ struct Options {
     std::optional<Language> language;
     double timeout_seconds = 5.0;
     long long memory_mb = 2048;
-    std::uint64_t seed = 1;
+    std::optional<std::uint64_t> seed;  // --seed; without it a graded run draws a fresh one
+    std::string worker;       // --worker: the program that runs the student's code
 
-    // The internal child mode (--internal-child unit ex02 | render example1).
-    std::string child_kind, child_target, result, pixels;
+    // The internal child mode (--internal-child unit ex02).
+    std::string child_kind, child_target, result;
     std::vector<std::string> only;
 };
 

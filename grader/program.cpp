@@ -1,11 +1,15 @@
 #include "grader/program.h"
 
+#include <chrono>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <random>
 #include <string>
 
 #include "grader/check_support.h"
 #include "grader/child.h"
+#include "grader/child_support.h"
 #include "grader/exercises.h"
 #include "grader/grading.h"
 #include "grader/messages.h"
@@ -14,6 +18,7 @@
 #include "grader/references.h"
 #include "grader/report.h"
 #include "grader/robustness.h"
+#include "grader/worker/worker_process.h"
 #include "tools/terminal.h"
 
 #ifndef RT_GRADER_REFERENCES
@@ -25,11 +30,31 @@ namespace rt::grader {
 namespace {
 
 int run_child_mode(const Options& o) {
-    set_check_seed(o.seed);
-    if (o.child_kind == "unit") return run_unit_child(o.child_target, o.only, o.result);
-    if (o.child_kind == "render") return run_render_child(o.child_target, o.result, o.pixels);
-    if (o.child_kind == "robustness") return run_robustness_child(o.child_target, o.result, o.seed);
+    set_check_seed(o.seed.value_or(1));
+    if (o.child_kind == "unit" && !o.worker.empty())
+        return run_unit_child(o.child_target, o.only, o.result, o.worker,
+                              worker_limits({o.timeout_seconds, o.memory_mb}));
     return 2;
+}
+
+// A seed nobody can know before the run (so that no table of answers
+// harvested from an earlier run can pass), small enough to type again.
+std::uint64_t fresh_seed() {
+    std::random_device device;
+    const std::uint64_t mixed = (std::uint64_t(device()) << 32) ^ std::uint64_t(device()) ^
+                                std::uint64_t(std::chrono::steady_clock::now().time_since_epoch().count());
+    return 1 + mixed % 999999999;
+}
+
+// The worker next to this program: grader-worker (the student's code), or
+// for grader-reference grader-worker-reference (the teacher's).
+std::string default_worker(const std::string& program, bool teacher) {
+    std::filesystem::path path(program);
+    std::string name = teacher ? "grader-worker-reference" : "grader-worker";
+#if defined(_WIN32)
+    name += ".exe";
+#endif
+    return (path.parent_path() / name).string();
 }
 
 void list_exercises() {
@@ -56,14 +81,15 @@ void write_report_files(const Options& o, const GradingReport* report, const std
     }
 }
 
-GradingSettings settings_from(const Options& o, const char* argv0) {
+GradingSettings settings_from(const Options& o, const char* argv0, bool teacher) {
     GradingSettings settings;
     settings.exercises = o.exercises;
     settings.program = own_executable(argv0);
+    settings.worker = o.worker.empty() ? default_worker(settings.program, teacher) : o.worker;
     settings.references = o.references.empty() ? RT_GRADER_REFERENCES : o.references;
     settings.output = o.output;
     settings.limits = {o.timeout_seconds, o.memory_mb};
-    settings.seed = o.seed;
+    settings.seed = o.seed ? *o.seed : fresh_seed();
     return settings;
 }
 
@@ -71,8 +97,8 @@ GradingSettings settings_from(const Options& o, const char* argv0) {
 // status says only whether the code crashed or hung); with a report file
 // too, the grading runs as well, because the file must carry the grade, and
 // the lesson is added to it as tests worth 0 points.
-int grade_and_report(const Options& o, const char* argv0) {
-    const GradingSettings settings = settings_from(o, argv0);
+int grade_and_report(const Options& o, const char* argv0, bool teacher) {
+    const GradingSettings settings = settings_from(o, argv0, teacher);
     const bool grading = !o.robustness || !o.json.empty() || !o.junit.empty();
     GradingReport report;
     int status = 0;
@@ -125,8 +151,8 @@ int run_program(int argc, char** argv, bool teacher) {
         list_exercises();
         return 0;
     }
-    if (o.regenerate) return regenerate_references(o.references.empty() ? RT_GRADER_REFERENCES : o.references);
-    return grade_and_report(o, argv[0]);
+    if (o.regenerate) return regenerate_references(settings_from(o, argv[0], teacher));
+    return grade_and_report(o, argv[0], teacher);
 }
 
 }  // namespace rt::grader

@@ -5,13 +5,15 @@
 
 #include <string>
 
+#include "grader/grading.h"
+
 namespace rt::grader {
 
 int run_program(int argc, char** argv, bool teacher);
 
-// grader-reference --regenerate: renders every graded scene with the code
-// linked into this program and writes the images and the manifest into
-// `folder`. Returns the exit status.
-int regenerate_references(const std::string& folder);
+// grader-reference --regenerate: renders every graded scene with the
+// worker of settings (the teacher's code) and writes the images and the
+// manifest into settings.references. Returns the exit status.
+int regenerate_references(const GradingSettings& settings);
 
 }  // namespace rt::grader

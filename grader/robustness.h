@@ -57,10 +57,6 @@ struct RobustnessReport {
 // child can be started.
 RobustnessReport run_robustness(const GradingSettings& settings);
 
-// The child (--internal-child robustness GROUP): runs the group's cases on
-// the linked code. Records: oracle TYPE 0|1 | case NAME key=value ... |
-// exception WHAT | done
-int run_robustness_child(const std::string& group, const std::string& result_path, std::uint64_t seed);
 
 // ---- the lesson (lesson.cpp) ---------------------------------------------------------------
 // The whole lesson for the terminal (`colour`: ANSI colours).

@@ -8,6 +8,7 @@
 
 #include "core/scene_registry.h"
 #include "grader/exercises.h"
+#include "grader/grading.h"
 #include "grader/messages.h"
 #include "grader/program.h"
 #include "grader/references.h"
@@ -31,12 +32,16 @@ void remove_all(const std::vector<Pending>& pending) {
     }
 }
 
-ManifestEntry render_one(const std::string& folder, const std::string& name, std::vector<Pending>& pending) {
+ManifestEntry render_one(const GradingSettings& settings, const std::string& name, std::vector<Pending>& pending) {
+    const std::string& folder = settings.references;
     const SceneInfo* info = find_scene(name);
     if (info == nullptr) throw std::runtime_error("the scene " + name + " is not built into grader-reference");
     Scene scene = info->make({});
     scene.camera = scene.camera.with_resolution(grading_width, grading_height);
-    const CheckedRender render = render_checked(scene);
+    // The teacher's code renders in a worker too: the judge holds no exercise code at all.
+    const WorkerRender rendered = render_in_worker(settings, name);
+    if (!rendered.ok) throw std::runtime_error(rendered.message);
+    const CheckedRender& render = rendered.render;
     if (render.nan_pixels > 0 || render.infinite_pixels > 0)
         throw std::runtime_error(tr("teacher.bad_colours", {{"scene", name}}));
     const Pending files{reference_path(folder, name) + ".new", reference_path(folder, name)};
@@ -47,7 +52,8 @@ ManifestEntry render_one(const std::string& folder, const std::string& name, std
 
 }  // namespace
 
-int regenerate_references(const std::string& folder) {
+int regenerate_references(const GradingSettings& settings) {
+    const std::string& folder = settings.references;
     std::vector<Pending> pending;
     Manifest manifest;
     manifest.tolerance = tolerance_text();
@@ -60,7 +66,7 @@ int regenerate_references(const std::string& folder) {
             // no usable manifest yet: every image counts as new
         }
         for (const GradedScene& scene : graded_scenes())
-            manifest.entries.push_back(render_one(folder, std::string(scene.name), pending));
+            manifest.entries.push_back(render_one(settings, std::string(scene.name), pending));
         for (const Pending& p : pending) fs::rename(p.temporary, p.final);
         pending.clear();
         write_manifest(folder, manifest);

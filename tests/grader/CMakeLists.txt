@@ -10,8 +10,11 @@
 #   robustness    grader --robustness: the stress cases' lesson, never a grade
 #
 # A fixture folder (mutants/NAME/, alternatives/NAME/, faults/NAME/) holds the
-# one exercise file it changes; the grader built for it takes the other three
-# files from reference/ (rt_add_grader_fixture in grader/CMakeLists.txt).
+# one exercise file it changes; the worker built for it takes the other three
+# files from reference/ (rt_add_grader_fixture in grader/CMakeLists.txt), and
+# the judge `grader --worker worker-...` grades it. A "program" below is
+# grader or grader-reference, or a worker target (named worker-...), which
+# stands for `grader --worker` that worker.
 find_package(doctest REQUIRED)
 include(doctest)
 
@@ -22,14 +25,14 @@ set(references ${PROJECT_SOURCE_DIR}/grader/references)
 add_executable(grader_selftest
   unit/main.cpp unit/test_sha256.cpp unit/test_messages.cpp unit/test_protocol.cpp unit/test_exercises.cpp
   unit/test_image_compare.cpp unit/test_references.cpp unit/test_render_check.cpp unit/test_report_files.cpp)
-target_link_libraries(grader_selftest PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(grader_selftest PRIVATE grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)
 target_compile_definitions(grader_selftest PRIVATE
   RT_GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grader" RT_GRADER_REFERENCE_DIR="${references}")
 doctest_discover_tests(grader_selftest TEST_PREFIX "grader unit: ")
 # The parts of grader --robustness (label robustness too, so that
 # ctest -L robustness runs everything about it).
 add_executable(grader_robustness_selftest unit/main.cpp unit/test_robustness.cpp)
-target_link_libraries(grader_robustness_selftest PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(grader_robustness_selftest PRIVATE grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)
 doctest_discover_tests(grader_robustness_selftest TEST_PREFIX "grader unit: ")
 # Their labels are set once CTest knows the discovered tests: doctest's
 # PROPERTIES would pass a list of labels on unquoted (only the first arrives).
@@ -38,15 +41,29 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/unit_labels.cmake
   "set_tests_properties(\${grader_robustness_selftest_TESTS} PROPERTIES LABELS \"grader;unit;robustness\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/unit_labels.cmake)
 
+# rt_judge(PROGRAM_VAR ARGS_VAR program): the judge to run and the arguments
+# that go first (--worker for a worker target).
+function(rt_judge program_var args_var program)
+  if(program MATCHES "^worker-")
+    set(${program_var} "$<TARGET_FILE:grader>" PARENT_SCOPE)
+    set(${args_var} "--worker|$<TARGET_FILE:${program}>" PARENT_SCOPE)
+  else()
+    set(${program_var} "$<TARGET_FILE:${program}>" PARENT_SCOPE)
+    set(${args_var} "" PARENT_SCOPE)
+  endif()
+endfunction()
+
 # ---- whole grading runs -----------------------------------------------------------------
 # grader_run(NAME LABEL PROGRAM EXIT_CODE MODE [EXERCISE n] [HINT key] [OUTCOME o] [REGEX r] [ARGS ...])
 function(grader_run name label program exit_code mode)
   cmake_parse_arguments(PARSE_ARGV 5 T "" "EXERCISE;HINT;OUTCOME;REGEX" "ARGS")
   string(MAKE_C_IDENTIFIER "${name}" folder)
   file(MAKE_DIRECTORY ${work}/${folder})
+  rt_judge(judge first ${program})
+  list(PREPEND T_ARGS ${first})
   list(JOIN T_ARGS "|" joined)
   add_test(NAME "grader ${label}: ${name}"
-    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:${program}>" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${judge}" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
       "-DMODE=${mode}" "-DEXERCISE=${T_EXERCISE}" "-DHINT=${T_HINT}" "-DOUTCOME=${T_OUTCOME}" "-DREGEX=${T_REGEX}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_grading.cmake
     WORKING_DIRECTORY ${work}/${folder})
@@ -58,26 +75,26 @@ grader_run("every exercise passes" reference grader-reference 0 all_pass
 grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
   REGEX "Alle hier geprüften Aufgaben sind bestanden")
 
-# The pristine stubs, exactly as a student gets them.
+# The pristine stubs, exactly as a student gets them: a committed copy
+# (stubs/), so that the suite says the same before and after a student's
+# work in student/. .ci/run checks that the copy equals student/.
 add_library(grader_pristine_stubs OBJECT
-  ${PROJECT_SOURCE_DIR}/student/sphere.cpp ${PROJECT_SOURCE_DIR}/student/plane.cpp
-  ${PROJECT_SOURCE_DIR}/student/box.cpp ${PROJECT_SOURCE_DIR}/student/shading.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/sphere.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/plane.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/box.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/shading.cpp)
 target_link_libraries(grader_pristine_stubs PUBLIC rt_core)
 if(NOT MSVC)
   target_compile_options(grader_pristine_stubs PRIVATE -Wno-unused-parameter)
 endif()
-add_executable(grader-stubs)
-target_link_libraries(grader-stubs PRIVATE grader_pristine_stubs)
-rt_grader_link(grader-stubs)
-set_target_properties(grader-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
-grader_run("every code exercise fails: not implemented yet" stubs grader-stubs 1 stubs
+rt_add_worker(worker-stubs grader_pristine_stubs)
+set_target_properties(worker-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
+grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs
   REGEX "2 Sphere::intersect +[0-9]+/13 +0/1 +not implemented yet")
 
 # ---- fixtures -----------------------------------------------------------------------------
 # grader_fixture(KIND NAME FILE ...): KIND mutant (fails at EXERCISE with HINT),
 # alternative (passes) or fault (fails at EXERCISE with OUTCOME/HINT).
 function(grader_fixture kind name file)
-  set(program grader-${kind}-${name})
+  set(program worker-${kind}-${name})
   rt_add_grader_fixture(${program} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}s/${name}/${file})
   if(kind STREQUAL "alternative")
     grader_run(${name} alternatives ${program} 0 all_pass ${ARGN})
@@ -146,49 +163,49 @@ grader_fixture(fault infinite_colour shading.cpp EXERCISE 10 HINT common.hint.ba
 # The tutorial's formulas as a student writes them (bench/numerics/naive/,
 # the OBJECT library rt_naive_student that the numerics tests build anyway):
 # the grader accepts them; the lesson shows where they fail.
-add_executable(grader-naive)
-target_link_libraries(grader-naive PRIVATE rt_naive_student)
-rt_grader_link(grader-naive)
-set_target_properties(grader-naive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
-rt_add_grader_fixture(grader-fault-robustness_throws ${CMAKE_CURRENT_SOURCE_DIR}/faults/robustness_throws/sphere.cpp)
+rt_add_worker(worker-naive rt_naive_student)
+set_target_properties(worker-naive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
+rt_add_grader_fixture(worker-fault-robustness_throws ${CMAKE_CURRENT_SOURCE_DIR}/faults/robustness_throws/sphere.cpp)
 
 # grader_robustness(NAME PROGRAM EXIT_CODE REGEX [NOT_REGEX r] [JSON SCORE s FRAGILE yes|no] [ARGS ...])
 function(grader_robustness name program exit_code regex)
   cmake_parse_arguments(PARSE_ARGV 4 T "JSON" "NOT_REGEX;SCORE;FRAGILE" "ARGS")
   string(MAKE_C_IDENTIFIER "robustness ${name}" folder)
   file(MAKE_DIRECTORY ${work}/${folder})
+  rt_judge(judge first ${program})
+  list(PREPEND T_ARGS ${first})
   list(JOIN T_ARGS "|" joined)
   add_test(NAME "grader robustness: ${name}"
-    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:${program}>" "-DARGS=--robustness|${joined}"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${judge}" "-DARGS=--robustness|${joined}"
       "-DEXIT_CODE=${exit_code}" "-DREGEX=${regex}" "-DNOT_REGEX=${T_NOT_REGEX}" "-DJSON=${T_JSON}"
       "-DSCORE=${T_SCORE}" "-DFRAGILE=${T_FRAGILE}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_robustness.cmake
     WORKING_DIRECTORY ${work}/${folder})
   set_tests_properties("grader robustness: ${name}" PROPERTIES LABELS "grader;robustness")
 endfunction()
 
-grader_robustness("the pristine stubs: not implemented yet, no figures" grader-stubs 0
+grader_robustness("the pristine stubs: not implemented yet, no figures" worker-stubs 0
   "Exercise 2 \\(Sphere::intersect\\) is not implemented yet.*- exercise 10 \\(reflection_shader\\): not implemented yet.*Nothing was measured yet"
   NOT_REGEX "median error|answered with|hit or miss|fragile")
 grader_robustness("the reference code is robust" grader-reference 0
   "does not change your grade.*Exercise 8: Box::get_normal.*Shadows and mirrors.*your formulas hold in all [0-9]+ cases"
   NOT_REGEX "fragile|not implemented|crashed")
-grader_robustness("the tutorial's formulas: a lesson, not a failure" grader-naive 0
+grader_robustness("the tutorial's formulas: a lesson, not a failure" worker-naive 0
   "does not change your grade.*fragile +a small sphere far away, distance/radius 10\\^7 to 10\\^8\n +hit or miss wrong for [0-9 ]+ of 10 000 rays.*Why: far from a small sphere.*The robust way: compute the discriminant"
   NOT_REGEX "Plane::intersect|Shadows and mirrors" ARGS 2)
-grader_robustness("the tutorial's formulas in German" grader-naive 0
+grader_robustness("the tutorial's formulas in German" worker-naive 0
   "an deiner Note ändert sie nichts.*anfällig +eine kleine Kugel weit weg.*Warum:.*Der robuste Weg:.*Schatten und Spiegel.*Kurz: [0-9]+ von [0-9]+ Fällen"
   ARGS --lang de)
-grader_robustness("results.json: the grade unchanged, the lesson worth 0 points" grader-naive 0
+grader_robustness("results.json: the grade unchanged, the lesson worth 0 points" worker-naive 0
   "Sphere::intersect +13/13 +1/1 +passed.*How robust are your formulas"
   JSON SCORE 70 FRAGILE yes)
 grader_robustness("results.json of the reference: nothing fragile" grader-reference 0 "How robust" ARGS 2 8
   JSON SCORE 20 FRAGILE no)
-grader_robustness("an exception in the stress cases is reported like a crash" grader-fault-robustness_throws 1
+grader_robustness("an exception in the stress cases is reported like a crash" worker-fault-robustness_throws 1
   "Exercise 2: Sphere::intersect.*in the stress cases: your code threw an exception: Sphere::intersect: the direction w is[ \n]+not finite"
   ARGS 2)
 # ... and the ordinary grading accepts both (they are right for ordinary rays).
-grader_run("the tutorial's formulas pass every exercise" robustness grader-naive 0 all_pass)
-grader_run("the input check passes exercise 2" robustness grader-fault-robustness_throws 0 all_pass ARGS 2)
+grader_run("the tutorial's formulas pass every exercise" robustness worker-naive 0 all_pass)
+grader_run("the input check passes exercise 2" robustness worker-fault-robustness_throws 0 all_pass ARGS 2)
 
 # ---- the command line -------------------------------------------------------------------
 set(expect ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
@@ -196,9 +213,11 @@ file(MAKE_DIRECTORY ${work}/cli)
 # grader_cli(NAME PROGRAM EXIT_CODE REGEX [CREATES file] ARGS ...)
 function(grader_cli name program exit_code regex)
   cmake_parse_arguments(PARSE_ARGV 4 T "" "CREATES" "ARGS")
+  rt_judge(judge first ${program})
+  list(PREPEND T_ARGS ${first})
   list(JOIN T_ARGS "|" joined)
   add_test(NAME "grader cli: ${name}"
-    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:${program}>" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${judge}" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
       "-DREGEX=${regex}" "-DCREATES=${T_CREATES}" -P ${expect}
     WORKING_DIRECTORY ${work}/cli)
   set_tests_properties("grader cli: ${name}" PROPERTIES LABELS "grader;cli")
@@ -218,13 +237,13 @@ grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
 grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)
 grader_cli("bad language" grader 2 "--lang expects en or de" ARGS --lang fr)
 grader_cli("regenerate is for teachers" grader 2 "unknown option '--regenerate'" ARGS --regenerate)
-grader_cli("German messages" grader-stubs 1 "Aufgabe 2: Sphere::intersect.*noch nicht programmiert" ARGS 2 --lang de)
-grader_cli("JUnit XML" grader-stubs 1 "not implemented yet" CREATES junit.xml ARGS 4 --junit junit.xml)
-grader_cli("a dependency that fails" grader-stubs 1 "picture example2: waiting\n +needs exercises 2 and 5 first"
+grader_cli("German messages" worker-stubs 1 "Aufgabe 2: Sphere::intersect.*noch nicht programmiert" ARGS 2 --lang de)
+grader_cli("JUnit XML" worker-stubs 1 "not implemented yet" CREATES junit.xml ARGS 4 --junit junit.xml)
+grader_cli("a dependency that fails" worker-stubs 1 "picture example2: waiting\n +needs exercises 2 and 5 first"
   ARGS 4 --verbose)
 add_test(NAME "grader cli: German from LANG"
   COMMAND ${CMAKE_COMMAND} -E env LANG=de_CH.UTF-8 LC_ALL= LC_MESSAGES= NO_COLOR=1
-    ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:grader-stubs>" "-DARGS=5" "-DEXIT_CODE=1"
+    ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:grader>" "-DARGS=--worker|$<TARGET_FILE:worker-stubs>|5" "-DEXIT_CODE=1"
     "-DREGEX=Aufgabe 5: diffuse_shader" -P ${expect}
   WORKING_DIRECTORY ${work}/cli)
 set_tests_properties("grader cli: German from LANG" PROPERTIES LABELS "grader;cli")
@@ -262,4 +281,4 @@ set_tests_properties("grader reference: regenerate the reference images" PROPERT
 
 # The measuring tool of bench/grader_tolerance.sh (not a test).
 add_executable(grader-image-diff image_diff.cpp)
-target_link_libraries(grader-image-diff PRIVATE grader_core rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(grader-image-diff PRIVATE grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)

@@ -1,0 +1,77 @@
+// The worker's one-shot modes: rendering a graded scene, and the stress
+// cases of grader --robustness. Each sends one answer frame and ends.
+#include <exception>
+#include <new>
+
+#include "core/scene_registry.h"
+#include "grader/exercises.h"
+#include "grader/protocol.h"
+#include "grader/render_check.h"
+#include "grader/robustness_records.h"
+#include "grader/worker/render_answer.h"
+#include "grader/worker/serve.h"
+
+namespace rt::grader::worker {
+
+namespace {
+
+// Runs work(); an exception from the student's code becomes its text.
+template <class Work>
+bool capture(std::string& what, Work&& work) {
+    try {
+        work();
+        return true;
+    } catch (const std::bad_alloc&) {
+        what = "std::bad_alloc";
+    } catch (const std::exception& e) {
+        what = e.what();
+    } catch (...) {
+        what = "?";
+    }
+    return false;
+}
+
+stress::Kernels group_kernels(const std::string& group) {
+    const stress::Kernels linked = stress::linked_kernels("your code");
+    stress::Kernels k;
+    k.name = linked.name;
+    if (group == "sphere") k.sphere = linked.sphere;
+    if (group == "plane") k.plane = linked.plane;
+    if (group == "box") k.box = linked.box, k.box_normal = linked.box_normal;
+    return k;
+}
+
+}  // namespace
+
+int render(Channel& channel, const std::string& scene_name) {
+    const SceneInfo* info = find_scene(scene_name);
+    if (info == nullptr) return 3;  // the judge asked for a scene this build does not have
+    Scene scene = info->make({});
+    scene.camera = scene.camera.with_resolution(grading_width, grading_height);
+    CheckedRender result;
+    std::string what;
+    const bool done = capture(what, [&] { result = render_checked(scene); });
+    return channel.write_frame(done ? wire::encode_render(result) : wire::encode_render_exception(what)) ? 0 : 1;
+}
+
+// Records: oracle TYPE 0|1 | case NAME key=value ... | exception WHAT | done
+int robustness(Channel& channel, const std::string& group, std::uint64_t seed) {
+    std::string records = encode_record({"oracle", stress::oracle_type(), stress::oracle_available() ? "1" : "0"});
+    stress::Options options;
+    options.trials = 10000;  // robustness_trials: the judge checks the count
+    options.seed = seed;
+    stress::Report report;
+    std::string what;
+    if (capture(what, [&] {
+            if (group == "scenes") report = stress::run_scene_cases("your code", options);
+            else report = stress::run_kernel_cases(group_kernels(group), options);
+        })) {
+        for (const stress::CaseResult& c : report.cases) records += encode_record(encode_case(c));
+        records += encode_record({"done"});
+    } else {
+        records += encode_record({"exception", what.substr(0, 2000)});
+    }
+    return channel.write_frame(records) ? 0 : 1;
+}
+
+}  // namespace rt::grader::worker

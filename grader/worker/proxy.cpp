@@ -1,0 +1,113 @@
+// The judge's definitions of the exercise contract (core/sphere.h, plane.h,
+// box.h, shading.h). The judge links these instead of any student or
+// teacher code: each function sends its inputs to the check's worker and
+// returns the worker's answer. So the checks in grader/checks/ call
+// "the student's function" as they always did, and the student's code runs
+// only in the worker; its answers come back as plain numbers, which the
+// judge then compares with what it computes on its own.
+#include <algorithm>
+
+#include "core/box.h"
+#include "core/plane.h"
+#include "core/scene.h"
+#include "core/shading.h"
+#include "core/sphere.h"
+#include "grader/worker/link.h"
+#include "grader/worker/wire.h"
+
+namespace rt {
+
+namespace {
+
+using grader::WorkerLink;
+using grader::wire::Function;
+using grader::wire::Reader;
+using grader::wire::Writer;
+
+double answer_number(Function f, const Writer& request) {
+    const std::string value = WorkerLink::get().call(f, request.bytes(), sizeof(double));
+    Reader in(value);
+    const double x = in.f64();
+    in.expect_end();
+    return x;
+}
+
+Vec3 answer_vector(Function f, const Writer& request) {
+    const std::string value = WorkerLink::get().call(f, request.bytes(), 3 * sizeof(double));
+    Reader in(value);
+    const Vec3 a = in.vec();
+    in.expect_end();
+    return a;
+}
+
+Writer ray_request(const SceneObject& object, const Vec3& v, const Vec3& w) {
+    Writer out;
+    out.object(object);
+    out.vec(v), out.vec(w);
+    return out;
+}
+
+Writer point_request(const SceneObject& object, const Vec3& p) {
+    Writer out;
+    out.object(object);
+    out.vec(p);
+    return out;
+}
+
+}  // namespace
+
+double Sphere::intersect(const Vec3& v, const Vec3& w) const {
+    return answer_number(Function::sphere_intersect, ray_request(*this, v, w));
+}
+Vec3 Sphere::get_normal(const Vec3& p) const { return answer_vector(Function::sphere_get_normal, point_request(*this, p)); }
+
+double Plane::intersect(const Vec3& v, const Vec3& w) const {
+    return answer_number(Function::plane_intersect, ray_request(*this, v, w));
+}
+Vec3 Plane::get_normal(const Vec3& p) const { return answer_vector(Function::plane_get_normal, point_request(*this, p)); }
+
+double Box::intersect(const Vec3& v, const Vec3& w) const {
+    return answer_number(Function::box_intersect, ray_request(*this, v, w));
+}
+Vec3 Box::get_normal(const Vec3& p) const { return answer_vector(Function::box_get_normal, point_request(*this, p)); }
+
+double diffuse_shader(const Vec3& l, const Vec3& n) {
+    Writer out;
+    out.vec(l), out.vec(n);
+    return answer_number(Function::diffuse_shader, out);
+}
+
+Vec3 reflected_direction(const Vec3& c, const Vec3& n) {
+    Writer out;
+    out.vec(c), out.vec(n);
+    return answer_vector(Function::reflected_direction, out);
+}
+
+Vec3 reflection_shader(const Vec3& c, const Vec3& n, const Vec3& p, const Scene& scene, int depth) {
+    Writer out;
+    out.vec(c), out.vec(n), out.vec(p);
+    out.scene(scene);
+    out.i32(depth);
+    return answer_vector(Function::reflection_shader, out);
+}
+
+Vec3 SceneObject::shader(const Vec3& p, const Vec3& c, const Scene& scene, int depth) const {
+    // The worker rebuilds the scene; this object is named by its place in it.
+    const auto found = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                    [this](const SceneObject& o) { return &o == this; });
+    Writer out;
+    if (found != scene.objects.end()) {
+        out.scene(scene);
+        out.u32(std::uint32_t(found - scene.objects.begin()));
+    } else {  // an object outside the scene: sent as a scene of its own plus the rest
+        Scene with_self = scene;
+        with_self.objects.push_back(*this);
+        out.scene(with_self);
+        out.u32(std::uint32_t(with_self.objects.size() - 1));
+    }
+    out.vec(p), out.vec(c);
+    out.i32(depth);
+    return answer_vector(Function::object_shader, out);
+}
+
+}  // namespace rt

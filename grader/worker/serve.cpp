@@ -1,0 +1,122 @@
+// The worker's side of the calls: decode a request, call the student's
+// function, send back the answer. Only this program holds student code.
+#include "grader/worker/serve.h"
+
+#include <exception>
+#include <new>
+#include <variant>
+
+#include "core/shading.h"
+#include "grader/worker/channel.h"
+#include "grader/worker/wire.h"
+
+namespace rt::grader::worker {
+
+namespace {
+
+using wire::Function;
+
+// The object of a request, which must have the shape the function belongs to.
+template <class Shape>
+SceneObject shape_of(wire::Reader& in) {
+    SceneObject o = in.object();
+    if (!std::holds_alternative<Shape>(o.shape())) throw wire::WireError("the object has the wrong shape");
+    return o;
+}
+
+// Decodes the inputs, calls the function, writes the value into `out`.
+void call(Function f, wire::Reader& in, wire::Writer& out) {
+    switch (f) {
+        case Function::sphere_intersect:
+        case Function::plane_intersect:
+        case Function::box_intersect: {
+            const SceneObject o = f == Function::sphere_intersect ? shape_of<Sphere>(in)
+                                  : f == Function::plane_intersect ? shape_of<Plane>(in)
+                                                                   : shape_of<Box>(in);
+            const Vec3 v = in.vec(), w = in.vec();
+            in.expect_end();
+            out.f64(o.intersect(v, w));
+            return;
+        }
+        case Function::sphere_get_normal:
+        case Function::plane_get_normal:
+        case Function::box_get_normal: {
+            const SceneObject o = f == Function::sphere_get_normal ? shape_of<Sphere>(in)
+                                  : f == Function::plane_get_normal ? shape_of<Plane>(in)
+                                                                    : shape_of<Box>(in);
+            const Vec3 p = in.vec();
+            in.expect_end();
+            out.vec(o.get_normal(p));
+            return;
+        }
+        case Function::diffuse_shader: {
+            const Vec3 l = in.vec(), n = in.vec();
+            in.expect_end();
+            out.f64(diffuse_shader(l, n));
+            return;
+        }
+        case Function::reflected_direction: {
+            const Vec3 c = in.vec(), n = in.vec();
+            in.expect_end();
+            out.vec(reflected_direction(c, n));
+            return;
+        }
+        case Function::reflection_shader: {
+            const Vec3 c = in.vec(), n = in.vec(), p = in.vec();
+            const Scene scene = in.scene();
+            const int depth = in.i32();
+            in.expect_end();
+            out.vec(reflection_shader(c, n, p, scene, depth));
+            return;
+        }
+        case Function::object_shader: {
+            const Scene scene = in.scene();
+            const std::uint32_t index = in.u32();
+            const Vec3 p = in.vec(), c = in.vec();
+            const int depth = in.i32();
+            in.expect_end();
+            if (index >= scene.objects.size()) throw wire::WireError("no such object in the scene");
+            out.vec(scene.objects[index].shader(p, c, scene, depth));
+            return;
+        }
+    }
+    throw wire::WireError("an unknown function");
+}
+
+}  // namespace
+
+int serve(Channel& channel) {
+    std::string request;
+    while (channel.read_frame(request)) {
+        wire::Reader in(request);
+        wire::Writer value;
+        wire::Status status = wire::Status::value;
+        std::string what;
+        const double start = process_cpu_seconds();
+        try {
+            call(Function(in.u8()), in, value);
+        } catch (const wire::WireError& e) {
+            return 3;  // the judge sent something this worker does not understand: a bug, not the student's
+        } catch (const std::bad_alloc&) {
+            status = wire::Status::exception, what = "std::bad_alloc";
+        } catch (const std::exception& e) {
+            status = wire::Status::exception, what = e.what();
+        } catch (...) {
+            status = wire::Status::exception, what = "?";
+        }
+        wire::Writer answer;
+        answer.u8(std::uint8_t(status));
+        answer.f64(process_cpu_seconds() - start);
+        if (status == wire::Status::value) {
+            std::string bytes = answer.bytes() + value.bytes();
+            if (!channel.write_frame(bytes)) return 0;
+        } else {
+            if (what.size() > wire::max_message) what.resize(wire::max_message);
+            answer.text(what);
+            if (!channel.write_frame(answer.bytes())) return 0;
+        }
+    }
+    return 0;
+}
+
+}  // namespace rt::grader::worker

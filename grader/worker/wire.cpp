@@ -1,0 +1,162 @@
+#include "grader/worker/wire.h"
+
+#include <cstring>
+#include <exception>
+#include <type_traits>
+#include <variant>
+
+namespace rt::grader::wire {
+
+namespace {
+
+// No scene of the course has more than about a hundred objects; the limit
+// only keeps a malformed count from allocating gigabytes.
+constexpr std::uint32_t max_objects = 100000;
+
+}  // namespace
+
+std::string_view function_name(Function f) {
+    switch (f) {
+        case Function::sphere_intersect: return "Sphere::intersect";
+        case Function::sphere_get_normal: return "Sphere::get_normal";
+        case Function::plane_intersect: return "Plane::intersect";
+        case Function::plane_get_normal: return "Plane::get_normal";
+        case Function::box_intersect: return "Box::intersect";
+        case Function::box_get_normal: return "Box::get_normal";
+        case Function::diffuse_shader: return "diffuse_shader";
+        case Function::reflected_direction: return "reflected_direction";
+        case Function::reflection_shader: return "reflection_shader";
+        case Function::object_shader: return "SceneObject::shader";
+    }
+    return "?";
+}
+
+int function_exercise(Function f) {
+    switch (f) {
+        case Function::sphere_intersect: return 2;
+        case Function::sphere_get_normal: return 4;
+        case Function::diffuse_shader: return 5;
+        case Function::plane_intersect: return 7;
+        case Function::box_get_normal: return 8;
+        case Function::reflected_direction: return 9;
+        case Function::reflection_shader: return 10;
+        default: return 0;
+    }
+}
+
+void Writer::text(std::string_view s) {
+    u32(std::uint32_t(s.size()));
+    bytes_.append(s.data(), s.size());
+}
+
+void Writer::object(const SceneObject& o) {
+    u8(std::uint8_t(o.shape().index()));
+    const Object& look = o.look();
+    vec(look.color), f64(look.ambient), f64(look.diffuse), f64(look.reflection);
+    std::visit(
+        [&](const auto& s) {
+            using Shape = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<Shape, Sphere>) vec(s.m), f64(s.r);
+            else if constexpr (std::is_same_v<Shape, Plane>) vec(s.n), f64(s.d);
+            else vec(s.lower), vec(s.upper);
+        },
+        o.shape());
+}
+
+void Writer::scene(const Scene& s) {
+    u32(std::uint32_t(s.lights.size()));
+    for (const Vec3& light : s.lights) vec(light);
+    u32(std::uint32_t(s.objects.size()));
+    for (const SceneObject& o : s.objects) object(o);
+    f64(s.photo_exposure);
+}
+
+void Reader::raw(void* data, std::size_t size) {
+    if (rest_.size() < size) throw WireError("the message ends too early");
+    std::memcpy(data, rest_.data(), size);
+    rest_.remove_prefix(size);
+}
+
+std::uint8_t Reader::u8() {
+    std::uint8_t x;
+    raw(&x, sizeof x);
+    return x;
+}
+std::uint32_t Reader::u32() {
+    std::uint32_t x;
+    raw(&x, sizeof x);
+    return x;
+}
+std::uint64_t Reader::u64() {
+    std::uint64_t x;
+    raw(&x, sizeof x);
+    return x;
+}
+std::int32_t Reader::i32() {
+    std::int32_t x;
+    raw(&x, sizeof x);
+    return x;
+}
+double Reader::f64() {
+    double x;
+    raw(&x, sizeof x);
+    return x;
+}
+Vec3 Reader::vec() {
+    const double x = f64(), y = f64(), z = f64();
+    return {x, y, z};
+}
+
+std::string Reader::text() {
+    const std::uint32_t size = u32();
+    if (size > rest_.size()) throw WireError("a text is longer than the message");
+    std::string s(rest_.substr(0, size));
+    rest_.remove_prefix(size);
+    return s;
+}
+
+SceneObject Reader::object() {
+    const std::uint8_t kind = u8();
+    Object look;
+    look.color = vec();
+    look.ambient = f64(), look.diffuse = f64(), look.reflection = f64();
+    const Vec3 a = vec();
+    try {
+        switch (kind) {
+            case 0: return Sphere(a, f64(), look);
+            case 1: return Plane(a, f64(), look);
+            case 2: return Box(a, vec(), look);
+            default: break;
+        }
+    } catch (const WireError&) {
+        throw;
+    } catch (const std::exception& e) {  // SceneError: a shape the core refuses
+        throw WireError(std::string("an object the core refuses: ") + e.what());
+    }
+    throw WireError("an unknown kind of object");
+}
+
+Scene Reader::scene() {
+    Scene s(Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * pi));  // the shaders never look at the camera
+    const std::uint32_t lights = u32();
+    if (lights > max_objects) throw WireError("too many lights");
+    for (std::uint32_t k = 0; k < lights; ++k) s.lights.push_back(vec());
+    const std::uint32_t objects = u32();
+    if (objects > max_objects) throw WireError("too many objects");
+    s.objects.reserve(objects);
+    for (std::uint32_t k = 0; k < objects; ++k) s.objects.push_back(object());
+    s.photo_exposure = f64();
+    return s;
+}
+
+void Reader::expect_end() const {
+    if (!rest_.empty()) throw WireError("the message is longer than expected");
+}
+
+std::string frame(const std::string& payload) {
+    const std::uint32_t size = std::uint32_t(payload.size());
+    std::string framed(reinterpret_cast<const char*>(&size), sizeof size);
+    return framed + payload;
+}
+
+}  // namespace rt::grader::wire
