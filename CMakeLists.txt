@@ -64,6 +64,7 @@ target_link_libraries(rt_core PRIVATE PNG::PNG ZLIB::ZLIB)
 set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp)
 
 list(TRANSFORM RT_EXERCISE_FILES PREPEND ${PROJECT_SOURCE_DIR}/reference/ OUTPUT_VARIABLE RT_REFERENCE_SOURCES)
+# (The lists RT_REFERENCE_SOURCES and RT_STUDENT_SOURCES also serve the grader's swap-in workers.)
 add_library(rt_reference OBJECT ${RT_REFERENCE_SOURCES})
 target_link_libraries(rt_reference PUBLIC rt_core)
 

@@ -17,6 +17,13 @@
 # would drop the check files, which nothing calls by name; doctest finds
 # them through static registration.)
 find_package(doctest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# The digest of the references' manifest when the grader was configured
+# (again after every change of the manifest): the judge refuses references
+# that differ from it, so that they cannot be swapped between two runs.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/references/manifest.txt)
+file(SHA256 ${CMAKE_CURRENT_SOURCE_DIR}/references/manifest.txt RT_MANIFEST_SHA256)
 
 # What judge and worker both use: the records and frames that cross between
 # them, the checked render, and text made safe for reports.
@@ -35,16 +42,20 @@ add_library(grader_core OBJECT
   worker/link.cpp worker/worker_process.cpp
   robustness.cpp lesson.cpp
   grading.cpp image_compare.cpp references.cpp report.cpp report_files.cpp
-  options.cpp program.cpp teacher.cpp)
+  options.cpp program.cpp scoring.cpp teacher.cpp)
 # rt_stress: the numerical stress cases of grader --robustness (the judge
 # only reads their names and verdicts; the cases run in a worker).
-target_link_libraries(grader_core PUBLIC grader_shared rt_stress rt_core rt_cli doctest::doctest)
+target_link_libraries(grader_core PUBLIC grader_shared rt_stress rt_core rt_cli doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(grader_core
   PUBLIC
     DOCTEST_CONFIG_NO_POSIX_SIGNALS  # the checks run no student code: nothing to catch
     DOCTEST_CONFIG_NO_WINDOWS_SEH
   PRIVATE
-    RT_GRADER_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/references")
+    RT_GRADER_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/references"
+    RT_MANIFEST_SHA256="${RT_MANIFEST_SHA256}"
+    RT_STUDENT_FOLDER="${RT_STUDENT_PATH}"
+    RT_REFERENCE_FOLDER="${PROJECT_SOURCE_DIR}/reference"
+    RT_VERSION="${PROJECT_VERSION}")
 
 # The judge's stand-ins for the exercise functions: each call goes to a worker.
 add_library(grader_proxy OBJECT worker/proxy.cpp)
@@ -77,6 +88,71 @@ rt_add_worker(grader-worker-reference rt_reference)
 add_dependencies(grader grader-worker)
 add_dependencies(grader-reference grader-worker-reference)
 
+# ---- swap-in workers (Linux: ELF objects, objcopy and nm) ------------------------------
+# grader-worker-swap-N judges exercise N with the teacher's code for every
+# other function (tools/weaken_for_swap_in.cmake), so that a mistake in
+# exercise M does not cost points in N as well: the judge uses it for the
+# checks of N that need another exercise which does not pass (the pictures,
+# and exercise 10's unit checks). Elsewhere those checks are left out of N's
+# score, and the report says so.
+set(RT_SWAP_IN OFF)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_OBJCOPY AND CMAKE_NM AND NOT MSVC)
+  set(RT_SWAP_IN ON)
+endif()
+# rt_add_swap_workers(WORKER SOURCES...): the swap-in workers WORKER-swap-N
+# (N = 2, 4, 5, 7, 8, 9, 10) of a worker whose four exercise files are SOURCES.
+function(rt_add_swap_workers worker)
+  # The student's side once more, without optimisation: every call to an
+  # exercise function stays a call of its symbol.
+  add_library(${worker}_unoptimised OBJECT ${ARGN})
+  target_include_directories(${worker}_unoptimised PRIVATE ${CMAKE_BINARY_DIR}/contract)
+  target_compile_options(${worker}_unoptimised PRIVATE -O0 -fno-inline -Wno-unused-parameter)
+  if(TARGET rt_student_includes)
+    add_dependencies(${worker}_unoptimised rt_student_includes)
+  endif()
+  set(swap_symbols
+    2 _ZNK2rt6Sphere9intersectERKNS_4Vec3ES3_
+    4 _ZNK2rt6Sphere10get_normalERKNS_4Vec3E
+    5 _ZN2rt14diffuse_shaderERKNS_4Vec3ES2_
+    7 _ZNK2rt5Plane9intersectERKNS_4Vec3ES3_
+    8 _ZNK2rt3Box10get_normalERKNS_4Vec3E
+    9 _ZN2rt19reflected_directionERKNS_4Vec3ES2_
+    10 _ZN2rt17reflection_shaderERKNS_4Vec3ES2_S2_RKNS_5SceneEi)
+  while(swap_symbols)
+    list(POP_FRONT swap_symbols number symbol)
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/${worker}-swap-${number})
+    set(objects "")
+    foreach(kind IN ITEMS student teacher)
+      foreach(k RANGE 3)
+        list(APPEND objects ${out}/${kind}-${k}.o)
+      endforeach()
+    endforeach()
+    add_custom_command(OUTPUT ${objects}
+      COMMAND ${CMAKE_COMMAND} -DOBJCOPY=${CMAKE_OBJCOPY} -DNM=${CMAKE_NM} -DKEEP=${symbol}
+        "-DSTUDENT=$<JOIN:$<TARGET_OBJECTS:${worker}_unoptimised>,|>"
+        "-DTEACHER=$<JOIN:$<TARGET_OBJECTS:rt_reference_unoptimised>,|>"
+        -DOUT=${out} -P ${PROJECT_SOURCE_DIR}/tools/weaken_for_swap_in.cmake
+      DEPENDS ${worker}_unoptimised rt_reference_unoptimised $<TARGET_OBJECTS:${worker}_unoptimised>
+        $<TARGET_OBJECTS:rt_reference_unoptimised> ${PROJECT_SOURCE_DIR}/tools/weaken_for_swap_in.cmake
+      VERBATIM)
+    add_executable(${worker}-swap-${number} ${objects})
+    set_source_files_properties(${objects} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+    target_link_libraries(${worker}-swap-${number} PRIVATE grader_worker_main grader_shared rt_scenes rt_stress rt_core)
+    get_target_property(folder ${worker} RUNTIME_OUTPUT_DIRECTORY)
+    if(folder)
+      set_target_properties(${worker}-swap-${number} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${folder})
+    endif()
+    add_dependencies(${worker} ${worker}-swap-${number})
+  endwhile()
+endfunction()
+
+if(RT_SWAP_IN)
+  add_library(rt_reference_unoptimised OBJECT ${RT_REFERENCE_SOURCES})
+  target_link_libraries(rt_reference_unoptimised PUBLIC rt_core)
+  target_compile_options(rt_reference_unoptimised PRIVATE -O0 -fno-inline)
+  rt_add_swap_workers(grader-worker ${RT_STUDENT_SOURCES})
+endif()
+
 # The reference solution file by file, so that a test fixture can replace one file.
 foreach(file IN ITEMS sphere plane box shading)
   add_library(grader_reference_${file} OBJECT ${PROJECT_SOURCE_DIR}/reference/${file}.cpp)
@@ -88,6 +164,7 @@ endforeach()
 # reference's; the other three come from reference/. The self-tests grade
 # it with `grader --worker` it.
 function(rt_add_grader_fixture name file)
+  cmake_parse_arguments(PARSE_ARGV 2 F "SWAP" "" "")
   get_filename_component(replaced ${file} NAME_WE)
   add_library(${name}_file OBJECT ${file})
   target_link_libraries(${name}_file PUBLIC rt_core)
@@ -102,6 +179,15 @@ function(rt_add_grader_fixture name file)
   endforeach()
   rt_add_worker(${name} ${parts})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
+  if(F_SWAP AND RT_SWAP_IN)  # its swap-in workers too
+    set(sources ${file})
+    foreach(part IN ITEMS sphere plane box shading)
+      if(NOT part STREQUAL replaced)
+        list(APPEND sources ${PROJECT_SOURCE_DIR}/reference/${part}.cpp)
+      endif()
+    endforeach()
+    rt_add_swap_workers(${name} ${sources})
+  endif()
 endfunction()
 
 if(RT_BUILD_TESTS)

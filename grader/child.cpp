@@ -53,7 +53,8 @@ struct GraderReporter : doctest::IReporter {
         if (record_writer == nullptr) return;
         const CheckWork work = WorkerLink::get().end_check();
         for (const auto& [function, timing] : work.timing)
-            record_writer->write({"timing", name_, function, std::to_string(timing.calls), std::to_string(timing.seconds)});
+            record_writer->write({"timing", name_, function, std::to_string(timing.calls), std::to_string(timing.seconds),
+                                  std::to_string(timing.stub_answers)});
         if (!work.output.text.empty() || work.output.dropped > 0)
             record_writer->write({"output", name_, work.output.text, std::to_string(work.output.dropped)});
         // The worker's trouble decides: the check's own verdict may only

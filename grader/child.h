@@ -18,7 +18,7 @@ std::vector<std::string> list_checks(const std::string& exercise_id);
 
 // Runs the checks `only` (names) of the suite, each with a fresh worker
 // (the program `worker`, with `limits`). Records:
-//   start NAME | timing NAME FUNCTION CALLS SECONDS | output NAME TEXT DROPPED |
+//   start NAME | timing NAME FUNCTION CALLS SECONDS STUB_ANSWERS | output NAME TEXT DROPPED |
 //   pass NAME | fail NAME HINT DETAILS | exception NAME WHAT |
 //   trouble NAME KIND FUNCTION DETAIL | done
 int run_unit_child(const std::string& exercise_id, const std::vector<std::string>& only, const std::string& result_path,

@@ -21,7 +21,9 @@
 #include "grader/messages.h"
 #include "grader/protocol.h"
 #include "grader/references.h"
+#include "grader/sha256.h"
 #include "grader/render_check.h"
+#include "grader/utf8.h"
 #include "grader/worker/render_answer.h"
 #include "grader/worker/wire.h"
 #include "grader/worker/worker_process.h"
@@ -73,7 +75,9 @@ struct UnitRun {
     const GradingSettings& settings;
     const WorkFolder& work;
     const Exercise& exercise;
+    const std::string& worker;
     std::map<std::string, CheckResult> done;
+    std::map<std::string, CallTiming> calls;
 
     CheckResult& result(const std::string& name) {
         CheckResult& r = done[name];
@@ -98,7 +102,7 @@ struct UnitRun {
             settings.program,
             {"--internal-child", "unit", std::string(exercise.id), "--result", records, "--only", only, "--lang",
              std::string(language_code(current_language())), "--seed", std::to_string(settings.seed), "--worker",
-             settings.worker, "--timeout", seconds_text(settings.limits.timeout_seconds), "--memory",
+             worker, "--timeout", seconds_text(settings.limits.timeout_seconds), "--memory",
              std::to_string(settings.limits.memory_mb)},
             child_limits, log);
         if (outcome.kind == ChildOutcome::Kind::failed_to_start) throw std::runtime_error(outcome.error);
@@ -109,7 +113,12 @@ struct UnitRun {
             if (r[0] == "start" && r.size() >= 2) running = r[1];
             else if (r[0] == "done") finished = true;
             else if (r[0] == "pass" && r.size() >= 2) result(r[1]).outcome = Outcome::passed, running.clear();
-            else if (r[0] == "output" && r.size() >= 4)
+            else if (r[0] == "timing" && r.size() >= 6) {
+                CallTiming& t = calls[valid_utf8(r[2])];
+                t.calls += std::strtoll(r[3].c_str(), nullptr, 10);
+                t.seconds += std::strtod(r[4].c_str(), nullptr);
+                t.stub_answers += std::strtoll(r[5].c_str(), nullptr, 10);
+            } else if (r[0] == "output" && r.size() >= 4)
                 result(r[1]).printed = printed_output(r[2], std::size_t(std::strtoull(r[3].c_str(), nullptr, 10)));
             else if (r[0] == "fail" && r.size() >= 4) {
                 CheckResult& c = result(r[1]);
@@ -201,10 +210,13 @@ ScenePictures write_pictures(const std::string& folder, const std::string& scene
 }
 
 void remove_pictures(const std::string& folder, const std::string& scene) {
-    for (const char* suffix : {".png", "-difference.png", "-strip.png"}) {
-        std::error_code ignored;
-        fs::remove(fs::path(folder) / (scene + suffix), ignored);
-    }
+    std::vector<std::string> names{scene};
+    for (const Exercise& e : exercises()) names.push_back(scene + "-" + std::string(e.id));  // the swap-in renders
+    for (const std::string& name : names)
+        for (const char* suffix : {".png", "-difference.png", "-strip.png"}) {
+            std::error_code ignored;
+            fs::remove(fs::path(folder) / (name + suffix), ignored);
+        }
 }
 
 void judge_image(CheckResult& check, const WorkerRender& rendered, const ScenePictures& pictures,
@@ -266,6 +278,7 @@ std::vector<int> unit_exercises(const std::vector<int>& requested) {
 struct References {
     Manifest manifest;
     std::map<std::string, Image> images;
+    std::set<std::string> stale;  // scenes changed since their image was made
 };
 
 References load_references(const GradingSettings& settings, const std::vector<int>& requested,
@@ -285,7 +298,7 @@ References load_references(const GradingSettings& settings, const std::vector<in
             bool changed = false;
             refs.images[scene] =
                 load_reference(settings.references, refs.manifest, scene, scene_sha256(definition), changed);
-            if (changed) warnings.push_back(tr("ref.definition_changed", {{"scene", scene}}));
+            if (changed) refs.stale.insert(scene);
         }
     return refs;
 }
@@ -322,8 +335,8 @@ void block_units(ExerciseResult& result, const std::map<int, ExerciseResult>& un
     // A wrong answer, crash or time-out here may well come from the other exercise.
     for (CheckResult& c : result.checks)
         if (c.outcome == Outcome::failed || c.outcome == Outcome::crashed || c.outcome == Outcome::timed_out) {
-            c.outcome = Outcome::blocked, c.blocked_by = failing, c.hint.clear();
-            c.message = needs_text(failing);
+            c.outcome = Outcome::blocked, c.blocked_by = failing, c.hint.clear(), c.counted = false;
+            c.message = needs_text(failing) + " " + tr("ui.left_out");
         }
 }
 
@@ -360,22 +373,44 @@ std::map<int, ExerciseResult> run_unit_checks(const GradingSettings& settings, c
         ExerciseResult& r = units[number];
         r.exercise = find_exercise(number);
         std::vector<std::string> names = list_checks(std::string(r.exercise->id));
-        tasks.push_back([&settings, &work, &r, names] {
-            r.checks = UnitRun{settings, work, *r.exercise, {}}.run(names);
-            r.not_implemented = !r.checks.empty() && r.checks.front().outcome == Outcome::failed &&
-                                r.checks.front().id == std::string(r.exercise->id) + ".implemented";
+        // Checks that call other exercises too (10 calls 8 and 9) run with
+        // the teacher's code for those where the build has swap-in.
+        const bool swap = !r.exercise->unit_needs.empty() && settings.swap_workers.count(number) != 0;
+        const std::string& worker = swap ? settings.swap_workers.at(number) : settings.worker;
+        tasks.push_back([&settings, &work, &r, names, swap, &worker] {
+            UnitRun run{settings, work, *r.exercise, worker, {}, {}};
+            r.checks = run.run(names);
+            r.calls = run.calls;
+            if (swap)
+                for (CheckResult& c : r.checks) c.swapped = r.exercise->unit_needs;
+            // Not implemented: the function answered, and only as the stub does.
+            const auto own = r.calls.find(std::string(r.exercise->function));
+            r.not_implemented = own != r.calls.end() && own->second.calls > 0 &&
+                                own->second.stub_answers == own->second.calls && !r.unit_checks_crashed();
+            // The first check saw only stub-like answers, the others did not:
+            // the function has code, so the first check must not say "stub".
+            const std::string first = std::string(r.exercise->id) + ".implemented";
+            for (CheckResult& c : r.checks)
+                if (!r.not_implemented && c.id == first && c.outcome == Outcome::failed &&
+                    c.hint == std::string(r.exercise->id) + ".hint.not_implemented") {
+                    c.hint.clear();
+                    c.message = tr("common.stub_here", {{"function", std::string(r.exercise->function)}}) + c.printed;
+                }
         });
     }
     run_parallel(tasks);
-    for (auto& [number, r] : units) block_units(r, units);
+    for (auto& [number, r] : units)
+        if (r.checks.empty() || r.checks.front().swapped.empty()) block_units(r, units);
     return units;
 }
 
 // The image checks, scene by scene, each with the exercise it belongs to.
 using ImageChecks = std::map<std::string, std::vector<std::pair<int, CheckResult>>>;
 
-ImageChecks plan_image_checks(const std::vector<int>& requested, const std::map<int, ExerciseResult>& units) {
+ImageChecks plan_image_checks(const GradingSettings& settings, const std::vector<int>& requested,
+                              const std::map<int, ExerciseResult>& units) {
     ImageChecks plan;
+    const bool swap = !settings.swap_workers.empty();
     for (int number : requested) {
         const Exercise& e = *find_exercise(number);
         for (std::string_view scene : e.scenes) {
@@ -383,11 +418,18 @@ ImageChecks plan_image_checks(const std::vector<int>& requested, const std::map<
             check.id = std::string(e.id) + ".image." + std::string(scene);
             check.title = tr("ui.image_title", {{"scene", std::string(scene)}});
             check.image = true;
-            check.blocked_by = image_blockers(*find_graded_scene(scene), number, units);
+            // With swap-in the picture of N is judged with the teacher's code for
+            // everything else, so it waits for nothing; without, it waits for
+            // the exercises it needs, and is left out of the score meanwhile.
+            if (!swap) check.blocked_by = image_blockers(*find_graded_scene(scene), number, units);
             if (units.at(number).unit_checks_crashed()) {
                 check.outcome = Outcome::blocked, check.blocked_by = {number}, check.message = tr("ui.image_own_crash");
+            } else if (units.at(number).not_implemented) {
+                check.outcome = Outcome::failed, check.hint = std::string(e.id) + ".hint.not_implemented";
+                check.message = with_hint(tr("ui.image_not_implemented", {{"function", std::string(e.function)}}), check.hint);
             } else if (!check.blocked_by.empty()) {
-                check.outcome = Outcome::blocked, check.message = needs_text(check.blocked_by);
+                check.outcome = Outcome::blocked, check.message = needs_text(check.blocked_by) + " " + tr("ui.left_out");
+                check.counted = false;
             }
             plan[std::string(scene)].push_back({number, check});
         }
@@ -395,28 +437,63 @@ ImageChecks plan_image_checks(const std::vector<int>& requested, const std::map<
     return plan;
 }
 
-// Renders the scene (unless every check of it waits), writes its pictures
-// and judges its checks.
-void run_scene(const GradingSettings& settings, const References& refs, const std::string& scene,
-               std::vector<std::pair<int, CheckResult>>& checks) {
-    const bool wanted =
-        std::any_of(checks.begin(), checks.end(), [](const auto& c) { return c.second.outcome != Outcome::blocked; });
-    if (!wanted) {
-        remove_pictures(settings.output, scene);  // old pictures would show another state of the code
-        return;
-    }
-    const WorkerRender rendered = render_in_worker(settings, scene);
+bool decided(const CheckResult& c) { return c.outcome == Outcome::blocked || c.outcome == Outcome::failed; }
+
+// The exercises other than `self` that rendering the scene runs and that do not pass their checks.
+std::vector<int> failing_others(const GradedScene& scene, int self, const std::map<int, ExerciseResult>& units) {
+    std::vector<int> failing;
+    for (int d : scene.runs)
+        if (d != self && units.count(d) && !units.at(d).unit_checks_passed()) failing.push_back(d);
+    return failing;
+}
+
+// Renders the scene (unless every check of it is decided already), writes
+// its pictures and judges its checks. The student's own render is what the
+// pictures show; where it does not match and the build has swap-in, each
+// exercise is judged on a render with only its own function the student's.
+void run_scene(const GradingSettings& settings, const References& refs, const std::map<int, ExerciseResult>& units,
+               const std::string& scene, std::vector<std::pair<int, CheckResult>>& checks) {
+    const bool wanted = std::any_of(checks.begin(), checks.end(), [](const auto& c) { return !decided(c.second); });
+    remove_pictures(settings.output, scene);  // old pictures would show another state of the code
+    if (!wanted) return;
+    const WorkerRender rendered = render_in_worker(settings, scene, settings.worker);
     ScenePictures pictures;
     if (rendered.ok) pictures = write_pictures(settings.output, scene, rendered.render.image, refs.images.at(scene));
-    else remove_pictures(settings.output, scene);
+    const ManifestEntry& entry = *refs.manifest.find(scene);
+    const bool own_render_passes = rendered.ok && pictures.comparison.passed && rendered.render.nan_pixels == 0 &&
+                                   rendered.render.infinite_pixels == 0;
+    const GradedScene& graded = *find_graded_scene(scene);
     for (auto& [number, check] : checks) {
-        if (check.outcome == Outcome::blocked) continue;
-        if (rendered.ok) {
-            judge_image(check, rendered, pictures, *refs.manifest.find(scene));
-            check.printed = rendered.printed;
-        } else {
-            check.outcome = rendered.outcome, check.message = rendered.message, check.hint = rendered.hint;
+        if (decided(check)) continue;
+        if (own_render_passes || settings.swap_workers.empty()) {
+            if (rendered.ok) {
+                judge_image(check, rendered, pictures, entry);
+                check.printed = rendered.printed;
+            } else {
+                check.outcome = rendered.outcome, check.message = rendered.message, check.hint = rendered.hint;
+            }
+            continue;
         }
+        // Swap-in: the student's function of this exercise, the teacher's code for the rest.
+        const Exercise& e = *find_exercise(number);
+        const WorkerRender alone = render_in_worker(settings, scene, settings.swap_workers.at(number));
+        for (int d : graded.runs)
+            if (d != number) check.swapped.push_back(d);
+        if (!alone.ok) {
+            check.outcome = alone.outcome, check.message = alone.message, check.hint = alone.hint;
+            continue;
+        }
+        const std::string name = scene + "-" + std::string(e.id);
+        const ScenePictures own = write_pictures(settings.output, name, alone.render.image, refs.images.at(scene));
+        judge_image(check, alone, own, entry);
+        check.printed = alone.printed;
+        const std::string note = tr(check.outcome == Outcome::passed ? "ui.swap_passed" : "ui.swap_failed",
+                                    {{"function", std::string(e.function)}, {"scene", scene}});
+        const std::vector<int> others = failing_others(graded, number, units);
+        check.message = note + (check.outcome == Outcome::passed && !others.empty()
+                                    ? " " + tr("ui.swap_culprits", {{"list", list_numbers(others)}})
+                                    : std::string()) +
+                        "\n" + check.message;
     }
 }
 
@@ -424,8 +501,8 @@ void run_scene(const GradingSettings& settings, const References& refs, const st
 
 // Renders the scene in a worker. Its answer is data: its size and counts
 // are checked before it is used.
-WorkerRender render_in_worker(const GradingSettings& settings, const std::string& scene) {
-    WorkerProcess worker(settings.worker, {"render", scene}, worker_limits(settings.limits), false, wire::max_frame + 4);
+WorkerRender render_in_worker(const GradingSettings& settings, const std::string& scene, const std::string& program) {
+    WorkerProcess worker(program, {"render", scene}, worker_limits(settings.limits), false, wire::max_frame + 4);
     if (!worker.started()) throw std::runtime_error("cannot start the worker that runs the student's code: " + worker.error());
     const WorkerEnd end = worker.finish();
     WorkerRender result;
@@ -461,6 +538,41 @@ WorkerRender render_in_worker(const GradingSettings& settings, const std::string
     return result;
 }
 
+std::vector<GradedFile> graded_files(const GradingSettings& settings) {
+    std::vector<GradedFile> files;
+    if (settings.student_folder.empty()) return files;
+    std::error_code error;
+    const auto built = fs::last_write_time(settings.worker, error);
+    for (const char* name : {"sphere.cpp", "plane.cpp", "box.cpp", "shading.cpp"}) {
+        const fs::path path = fs::path(settings.student_folder) / name;
+        GradedFile f{name, "", false};
+        try {
+            f.sha256 = sha256_file(path.string());
+        } catch (const std::exception&) {
+            // unreadable: recorded without a digest
+        }
+        std::error_code ignored;
+        const auto changed = fs::last_write_time(path, ignored);
+        f.newer_than_worker = !error && !ignored && changed > built;
+        files.push_back(f);
+    }
+    return files;
+}
+
+std::map<int, std::string> find_swap_workers(const std::string& worker) {
+    std::map<int, std::string> found;
+    fs::path path(worker);
+    std::string extension = path.extension().string();  // ".exe" on Windows
+    path.replace_extension();
+    for (const Exercise& e : exercises()) {
+        const std::string candidate = path.string() + "-swap-" + std::to_string(e.number) + extension;
+        std::error_code error;
+        if (!fs::is_regular_file(candidate, error)) return {};
+        found[e.number] = candidate;
+    }
+    return found;
+}
+
 std::map<int, ExerciseResult> check_units(const GradingSettings& settings) {
     std::vector<int> requested = settings.exercises;
     if (requested.empty())
@@ -478,7 +590,13 @@ GradingReport grade(const GradingSettings& settings) {
     if (requested.empty())
         for (const Exercise& e : exercises()) requested.push_back(e.number);
 
+    if (!settings.expected_manifest.empty() && sha256_file(manifest_path(settings.references)) != settings.expected_manifest)
+        throw ReferenceError(tr("ref.manifest_changed", {{"path", manifest_path(settings.references)}}));
     const References refs = load_references(settings, requested, report.warnings);  // refuse before any work
+    for (const std::string& scene : refs.stale) report.errors.push_back(tr("ref.definition_changed", {{"scene", scene}}));
+    report.manifest_sha256 = sha256_file(manifest_path(settings.references));
+    report.files = graded_files(settings);
+    report.swap_in = !settings.swap_workers.empty();
     std::error_code error;
     fs::create_directories(settings.output, error);
     if (!fs::is_directory(settings.output))
@@ -486,10 +604,17 @@ GradingReport grade(const GradingSettings& settings) {
 
     const WorkFolder work;
     const std::map<int, ExerciseResult> units = run_unit_checks(settings, work, requested);
-    ImageChecks images = plan_image_checks(requested, units);
+    ImageChecks images = plan_image_checks(settings, requested, units);
+    // A picture of a scene that changed since its reference image was made
+    // cannot be judged: left out of the score, and an error of the report.
+    for (auto& [scene, checks] : images)
+        if (refs.stale.count(scene))
+            for (auto& [number, check] : checks)
+                check.outcome = Outcome::not_run, check.counted = false,
+                check.message = tr("ref.definition_changed", {{"scene", scene}});
     std::vector<std::function<void()>> tasks;
     for (auto& [scene, checks] : images) {
-        auto task = [&, &scene = scene, &checks = checks] { run_scene(settings, refs, scene, checks); };
+        auto task = [&, &scene = scene, &checks = checks] { run_scene(settings, refs, units, scene, checks); };
         // The scene with the 100 boxes and the mirrors takes longest: start it first.
         if (scene == "example5") tasks.insert(tasks.begin(), task);
         else tasks.push_back(task);

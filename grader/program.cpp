@@ -24,6 +24,15 @@
 #ifndef RT_GRADER_REFERENCES
 #define RT_GRADER_REFERENCES "grader/references"
 #endif
+#ifndef RT_MANIFEST_SHA256
+#define RT_MANIFEST_SHA256 ""
+#endif
+#ifndef RT_STUDENT_FOLDER
+#define RT_STUDENT_FOLDER ""
+#endif
+#ifndef RT_REFERENCE_FOLDER
+#define RT_REFERENCE_FOLDER ""
+#endif
 
 namespace rt::grader {
 
@@ -71,14 +80,25 @@ void list_exercises() {
     std::printf("%s\n", tr("ui.list_theory", {{"list", theory}}).c_str());
 }
 
-void write_report_files(const Options& o, const GradingReport* report, const std::string& error,
+// Returns false (and says why) if a report file cannot be written: the
+// grading run then ends with status 2, as a teacher's script must notice.
+bool write_report_files(const Options& o, const GradingReport* report, const GradingError& error,
                         const RobustnessReport* lesson = nullptr) {
+    // No process of the student's may outlive the grading and touch the files.
+    kill_stray_workers();
     try {
         if (!o.json.empty()) write_gradescope_json(o.json, report, error, lesson);
         if (!o.junit.empty()) write_junit_xml(o.junit, report, error, lesson);
+        return true;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
+        return false;
     }
+}
+
+GradingError grading_error(const std::exception& e) {
+    const bool references = dynamic_cast<const ReferenceError*>(&e) != nullptr;
+    return {references ? "reference images" : "grading", e.what()};
 }
 
 GradingSettings settings_from(const Options& o, const char* argv0, bool teacher) {
@@ -86,7 +106,10 @@ GradingSettings settings_from(const Options& o, const char* argv0, bool teacher)
     settings.exercises = o.exercises;
     settings.program = own_executable(argv0);
     settings.worker = o.worker.empty() ? default_worker(settings.program, teacher) : o.worker;
+    settings.swap_workers = find_swap_workers(settings.worker);
     settings.references = o.references.empty() ? RT_GRADER_REFERENCES : o.references;
+    if (o.references.empty() && !o.regenerate) settings.expected_manifest = RT_MANIFEST_SHA256;
+    if (o.worker.empty()) settings.student_folder = teacher ? RT_REFERENCE_FOLDER : RT_STUDENT_FOLDER;
     settings.output = o.output;
     settings.limits = {o.timeout_seconds, o.memory_mb};
     settings.seed = o.seed ? *o.seed : fresh_seed();
@@ -107,27 +130,24 @@ int grade_and_report(const Options& o, const char* argv0, bool teacher) {
             report = grade(settings);
         } catch (const std::exception& e) {  // ReferenceError and every other reason the work cannot be done
             std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
-            write_report_files(o, nullptr, e.what());
+            write_report_files(o, nullptr, grading_error(e));
             return 2;
         }
         print_report(stdout, report, {cli::use_colour(stdout), o.verbose});
         status = report.all_passed() ? 0 : 1;
     }
-    if (!o.robustness) {
-        write_report_files(o, &report, "");
-        return status;
-    }
+    if (!o.robustness) return write_report_files(o, &report, {}) ? status : 2;
     RobustnessReport lesson;
     try {
         lesson = run_robustness(settings);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
-        write_report_files(o, grading ? &report : nullptr, grading ? "" : e.what());
+        write_report_files(o, grading ? &report : nullptr, grading ? GradingError{} : grading_error(e));
         return 2;
     }
     if (grading) std::printf("\n");
     print_lesson(stdout, lesson, cli::use_colour(stdout));
-    write_report_files(o, grading ? &report : nullptr, "", &lesson);
+    if (!write_report_files(o, grading ? &report : nullptr, {}, &lesson)) return 2;
     return lesson.crashed() ? 1 : status;
 }
 

@@ -126,22 +126,23 @@ void print_details(std::FILE* out, const ExerciseResult& e, const PrintStyle& st
 }  // namespace
 
 void print_report(std::FILE* out, const GradingReport& report, const PrintStyle& style) {
+    for (const std::string& error : report.errors)
+        std::fprintf(out, "%s\n", painted(tr("ui.error", {{"text", error}}), Tone::bad, style.colour).c_str());
     for (const std::string& warning : report.warnings)
         std::fprintf(out, "%s\n", painted(tr("ui.warning", {{"text", warning}}), Tone::waiting, style.colour).c_str());
-    if (!report.warnings.empty()) std::fprintf(out, "\n");
+    for (const GradedFile& f : report.files)
+        if (f.newer_than_worker)
+            std::fprintf(out, "%s\n", painted(tr("ui.warning", {{"text", tr("ui.not_rebuilt", {{"file", f.name}})}}),
+                                               Tone::waiting, style.colour).c_str());
+    if (!report.warnings.empty() || !report.errors.empty()) std::fprintf(out, "\n");
     print_table(out, report, style);
     for (const ExerciseResult& e : report.exercises)
         if (!e.passed() || style.verbose) print_details(out, e, style);
     std::fprintf(out, "\n%s\n", tr("ui.pictures_folder", {{"path", report.output}}).c_str());
+    std::fprintf(out, "%s\n", tr("ui.seed", {{"seed", std::to_string(report.seed)}}).c_str());
     const bool all = report.all_passed();
     const std::string summary = all ? tr("ui.summary.all_passed") : tr("ui.summary.not_all");
     std::fprintf(out, "%s\n", painted(summary, all ? Tone::good : Tone::bad, style.colour).c_str());
-}
-
-double check_points(const ExerciseResult& exercise, const CheckResult& check) {
-    const int units = exercise.count(false, false), images = exercise.count(true, false);
-    if (check.image) return images > 0 ? 4.0 / images : 0.0;
-    return units > 0 ? (images > 0 ? 6.0 : 10.0) / units : 0.0;
 }
 
 }  // namespace rt::grader

@@ -17,21 +17,25 @@ struct PrintStyle {
 
 void print_report(std::FILE* out, const GradingReport& report, const PrintStyle& style);
 
-// Points: every exercise is worth 10, six for its unit checks and four for
-// its images, shared equally among them.
-double check_points(const ExerciseResult& exercise, const CheckResult& check);
-
 struct RobustnessReport;
+
+// A problem that stopped the grading: what kind ("reference images",
+// "grading") and what happened. Empty text: none.
+struct GradingError {
+    std::string kind;
+    std::string text;
+};
 
 // Gradescope's autograder results.json. `error`, if not empty, is a problem
 // that stopped the grading (the file is written anyway, with score 0).
+// Throws std::runtime_error if the file cannot be written.
 // `lesson` (grader --robustness), if given, adds one test per stress case,
 // worth 0 of 0 points: information that never changes the score.
-void write_gradescope_json(const std::string& path, const GradingReport* report, const std::string& error,
+void write_gradescope_json(const std::string& path, const GradingReport* report, const GradingError& error,
                            const RobustnessReport* lesson = nullptr);
 // JUnit XML; the lesson's cases form a suite "robustness" of their own, which
 // fails only where the student code crashed or hung.
-void write_junit_xml(const std::string& path, const GradingReport* report, const std::string& error,
+void write_junit_xml(const std::string& path, const GradingReport* report, const GradingError& error,
                      const RobustnessReport* lesson = nullptr);
 
 }  // namespace rt::grader

@@ -1,5 +1,7 @@
 // results.json for Gradescope and JUnit XML for CI: the same results as the
-// table, for programs.
+// table, for programs. Whatever the student's code printed or threw, the
+// files are valid: every text goes through valid_utf8 and is capped, the
+// JSON is written by nlohmann::json, the XML is escaped here.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,50 +10,54 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "grader/messages.h"
 #include "grader/report.h"
 #include "grader/robustness.h"
+#include "grader/scoring.h"
+#include "grader/utf8.h"
+
+#ifndef RT_VERSION
+#define RT_VERSION "?"
+#endif
 
 namespace rt::grader {
 
 namespace {
 
-std::string json_string(const std::string& text) {
-    std::string out = "\"";
-    for (unsigned char c : text) {
-        if (c == '"') out += "\\\"";
-        else if (c == '\\') out += "\\\\";
-        else if (c == '\n') out += "\\n";
-        else if (c == '\t') out += "\\t";
-        else if (c == '\r') out += "\\r";
-        else if (c < 0x20) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-            out += escaped;
-        } else out += char(c);  // UTF-8 passes through
-    }
-    return out + "\"";
+using nlohmann::json;
+
+// The longest text of one test in a report file: enough for every message
+// of the grader, not for a student's megabyte of output.
+constexpr std::size_t max_test_text = 8000;
+
+std::string safe(const std::string& text, std::size_t max = max_test_text) {
+    const std::string valid = valid_utf8(text);
+    if (valid.size() <= max) return valid;
+    return cut_utf8(valid, max) + "\n[...]";
 }
 
 std::string xml_text(const std::string& text) {
     std::string out;
-    for (unsigned char c : text) {
+    for (char c : safe(text)) {
         if (c == '&') out += "&amp;";
         else if (c == '<') out += "&lt;";
         else if (c == '>') out += "&gt;";
         else if (c == '"') out += "&quot;";
-        else if (c < 0x20 && c != '\n' && c != '\t') out += ' ';  // not allowed in XML 1.0
-        else out += char(c);
+        else if (c == '\'') out += "&apos;";
+        else out += c;  // valid_utf8 left no control character but tab and line break
     }
     return out;
 }
 
 std::string number(double x) {
-    std::ostringstream text;
-    text.precision(6);
-    text << (std::fabs(x) < 5e-7 ? 0.0 : x);
-    return text.str();
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", std::fabs(x) < 5e-7 ? 0.0 : x);
+    return text;
 }
+
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 
 // Written next to the target and renamed: a reader never sees half a file.
 void write_atomically(const std::string& path, const std::string& content) {
@@ -60,7 +66,11 @@ void write_atomically(const std::string& path, const std::string& content) {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out << content;
         out.close();
-        if (!out) throw std::runtime_error("cannot write '" + path + "'");
+        if (!out) {
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            throw std::runtime_error("cannot write '" + path + "'");
+        }
     }
     std::error_code error;
     std::filesystem::rename(temporary, path, error);
@@ -71,20 +81,26 @@ std::string test_name(const ExerciseResult& e, const CheckResult& c) {
     return tr("ui.test_name", {{"number", std::to_string(e.exercise->number)}, {"title", c.title}});
 }
 
-std::string json_test(const ExerciseResult& e, const CheckResult& c, int index) {
-    const double max = check_points(e, c);
-    std::string blocked;
-    for (int d : c.blocked_by) blocked += (blocked.empty() ? "" : ", ") + std::to_string(d);
-    std::ostringstream out;
-    out << "    {\"name\": " << json_string(test_name(e, c))
-        << ", \"number\": " << json_string(std::to_string(e.exercise->number) + "." + std::to_string(index))
-        << ", \"score\": " << number(c.outcome == Outcome::passed ? max : 0.0) << ", \"max_score\": " << number(max)
-        << ", \"status\": \"" << (c.outcome == Outcome::passed ? "passed" : "failed") << "\""
-        << ", \"output\": " << json_string(c.message) << ", \"tags\": [" << json_string(std::string(e.exercise->id))
-        << "], \"visibility\": \"visible\""
-        << ", \"extra_data\": {\"check\": " << json_string(c.id) << ", \"outcome\": \"" << outcome_name(c.outcome)
-        << "\", \"hint\": " << json_string(c.hint) << ", \"blocked_by\": [" << blocked << "]}}";
-    return out.str();
+std::string check_output(const CheckResult& c) {
+    std::string text = c.message;
+    // A passing check's printed lines are shown too (a failing one has them in its message).
+    if (c.outcome == Outcome::passed && !c.printed.empty()) text += c.printed;
+    return text;
+}
+
+json provenance(const GradingReport* report) {
+    json p = {{"grader_version", RT_VERSION}};
+    if (report == nullptr) return p;
+    p["seed"] = report->seed;
+    p["manifest_sha256"] = report->manifest_sha256;
+    p["swap_in"] = report->swap_in;
+    json files = json::object();
+    for (const GradedFile& f : report->files)
+        files[f.name] = {{"sha256", f.sha256}, {"changed_after_build", f.newer_than_worker}};
+    p["student_files"] = files;
+    p["errors"] = json::array();
+    for (const std::string& e : report->errors) p["errors"].push_back(safe(e));
+    return p;
 }
 
 // One informational test of the lesson: 0 of 0 points, so that it never
@@ -114,27 +130,16 @@ std::vector<LessonTest> lesson_tests(const RobustnessReport& lesson) {
     return tests;
 }
 
-std::string json_lesson_test(const LessonTest& t, int index) {
-    std::ostringstream out;
-    out << "    {\"name\": " << json_string(t.name) << ", \"number\": " << json_string("R." + std::to_string(index))
-        << ", \"score\": 0, \"max_score\": 0, \"status\": \"" << (t.trouble ? "failed" : "passed") << "\""
-        << ", \"output\": " << json_string(t.output) << ", \"tags\": [\"robustness\", " << json_string(t.group)
-        << "], \"visibility\": \"visible\", \"extra_data\": {\"robustness_case\": " << json_string(t.case_name)
-        << ", \"group\": " << json_string(t.group) << ", \"robust\": "
-        << (t.robust < 0 ? "null" : t.robust ? "true" : "false") << "}}";
-    return out.str();
-}
-
 std::string junit_lesson_suite(const RobustnessReport& lesson, int& total, int& errors) {
     std::ostringstream cases;
     int suite_errors = 0, n = 0;
     for (const LessonTest& t : lesson_tests(lesson)) {
         ++n;
-        cases << "    <testcase classname=\"robustness." << t.group << "\" name=\"" << xml_text(t.name) << "\">";
+        cases << "    <testcase classname=\"robustness." << xml_text(t.group) << "\" name=\"" << xml_text(t.name) << "\">";
         if (t.trouble) {
             ++suite_errors;
-            cases << "\n      <error type=\"crashed\" message=\"" << xml_text(t.output.substr(0, t.output.find('\n')))
-                  << "\">" << xml_text(t.output) << "</error>\n    ";
+            cases << "\n      <error type=\"crashed\" message=\"" << xml_text(first_line(t.output)) << "\">"
+                  << xml_text(t.output) << "</error>\n    ";
         } else {
             cases << "\n      <system-out>" << xml_text(t.output) << "</system-out>\n    ";
         }
@@ -149,35 +154,69 @@ std::string junit_lesson_suite(const RobustnessReport& lesson, int& total, int& 
 
 }  // namespace
 
-void write_gradescope_json(const std::string& path, const GradingReport* report, const std::string& error,
+void write_gradescope_json(const std::string& path, const GradingReport* report, const GradingError& error,
                            const RobustnessReport* lesson) {
-    double score = 0.0;
-    std::string tests;
+    int earned = 0;
+    json tests = json::array();
     if (report != nullptr)
         for (const ExerciseResult& e : report->exercises) {
-            int index = 0;
-            for (const CheckResult& c : e.checks) {
-                if (c.outcome == Outcome::passed) score += check_points(e, c);
-                tests += (tests.empty() ? "" : ",\n") + json_test(e, c, ++index);
+            const std::vector<CheckScore> scores = score_checks(e);
+            for (std::size_t k = 0; k < e.checks.size(); ++k) {
+                const CheckResult& c = e.checks[k];
+                earned += scores[k].earned;
+                json test = {
+                    {"name", safe(test_name(e, c), 300)},
+                    {"number", std::to_string(e.exercise->number) + "." + std::to_string(k + 1)},
+                    {"score", points(scores[k].earned)},
+                    {"max_score", points(scores[k].max)},
+                    {"status", c.outcome == Outcome::passed && !e.not_implemented ? "passed" : "failed"},
+                    {"output", safe(check_output(c))},
+                    {"tags", {std::string(e.exercise->id)}},
+                    {"visibility", "visible"},
+                    {"extra_data",
+                     {{"check", c.id},
+                      {"outcome", std::string(outcome_name(c.outcome))},
+                      {"hint", c.hint},
+                      {"blocked_by", c.blocked_by},
+                      {"swapped", c.swapped},
+                      {"counted", c.counted},
+                      {"not_implemented", e.not_implemented}}}};
+                tests.push_back(std::move(test));
             }
         }
     if (lesson != nullptr) {
         int index = 0;
-        for (const LessonTest& t : lesson_tests(*lesson)) tests += (tests.empty() ? "" : ",\n") + json_lesson_test(t, ++index);
+        for (const LessonTest& t : lesson_tests(*lesson))
+            tests.push_back({{"name", safe(t.name, 300)},
+                             {"number", "R." + std::to_string(++index)},
+                             {"score", 0},
+                             {"max_score", 0},
+                             {"status", t.trouble ? "failed" : "passed"},
+                             {"output", safe(t.output)},
+                             {"tags", {"robustness", t.group}},
+                             {"visibility", "visible"},
+                             {"extra_data",
+                              {{"robustness_case", t.case_name},
+                               {"group", t.group},
+                               {"robust", t.robust < 0 ? json(nullptr) : json(t.robust == 1)}}}});
     }
-    std::string output = error;
-    if (report != nullptr && error.empty())
+    std::string output = error.text;
+    if (report != nullptr && error.text.empty()) {
         output = report->all_passed() ? tr("ui.summary.all_passed") : tr("ui.summary.not_all");
-    std::ostringstream out;
-    out << "{\n  \"score\": " << number(score) << ",\n  \"execution_time\": "
-        << number((report != nullptr ? report->seconds : 0.0) + (lesson != nullptr ? lesson->seconds : 0.0))
-        << ",\n  \"output\": " << json_string(output)
-        << ",\n  \"visibility\": \"visible\",\n  \"stdout_visibility\": \"visible\",\n  \"tests\": [\n"
-        << tests << (tests.empty() ? "" : "\n") << "  ]\n}\n";
-    write_atomically(path, out.str());
+        for (const std::string& e : report->errors) output = tr("ui.error", {{"text", e}}) + "\n" + output;
+    }
+    json results = {{"score", points(earned)},
+                    {"execution_time", (report != nullptr ? report->seconds : 0.0) + (lesson != nullptr ? lesson->seconds : 0.0)},
+                    {"output", safe(output)},
+                    {"visibility", "visible"},
+                    {"stdout_visibility", "visible"},
+                    {"tests", tests},
+                    {"extra_data", provenance(report)}};
+    if (!error.text.empty()) results["extra_data"]["grading_error"] = {{"kind", error.kind}, {"text", safe(error.text)}};
+    write_atomically(path, results.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
 }
 
-void write_junit_xml(const std::string& path, const GradingReport* report, const std::string& error,
+void write_junit_xml(const std::string& path, const GradingReport* report, const GradingError& error,
                      const RobustnessReport* lesson) {
     std::ostringstream suites;
     int total = 0, failures = 0, errors = 0;
@@ -190,12 +229,14 @@ void write_junit_xml(const std::string& path, const GradingReport* report, const
                       << xml_text(c.id) << ")\">";
                 const bool error_like = c.outcome == Outcome::crashed || c.outcome == Outcome::timed_out ||
                                         c.outcome == Outcome::not_run;
-                if (c.outcome != Outcome::passed) {
+                if (c.outcome != Outcome::passed || e.not_implemented) {
                     const char* tag = error_like ? "error" : "failure";
                     ++(error_like ? suite_errors : suite_failures);
-                    const std::string first_line = c.message.substr(0, c.message.find('\n'));
+                    const std::string text = check_output(c);
                     cases << "\n      <" << tag << " type=\"" << outcome_name(c.outcome) << "\" message=\""
-                          << xml_text(first_line) << "\">" << xml_text(c.message) << "</" << tag << ">\n    ";
+                          << xml_text(first_line(text)) << "\">" << xml_text(text) << "</" << tag << ">\n    ";
+                } else if (!c.printed.empty()) {
+                    cases << "\n      <system-out>" << xml_text(c.printed) << "</system-out>\n    ";
                 }
                 cases << "</testcase>\n";
             }
@@ -205,19 +246,32 @@ void write_junit_xml(const std::string& path, const GradingReport* report, const
                    << cases.str() << "  </testsuite>\n";
             total += n, failures += suite_failures, errors += suite_errors;
         }
-    if (!error.empty()) {
-        suites << "  <testsuite name=\"grader\" tests=\"1\" failures=\"0\" errors=\"1\">\n"
-               << "    <testcase classname=\"grader\" name=\"reference images\">\n      <error type=\"grader\" message=\""
-               << xml_text(error.substr(0, error.find('\n'))) << "\">" << xml_text(error) << "</error>\n    </testcase>\n"
-               << "  </testsuite>\n";
-        ++total, ++errors;
+    std::vector<std::pair<std::string, std::string>> grading_errors;  // kind, text
+    if (!error.text.empty()) grading_errors.push_back({error.kind, error.text});
+    if (report != nullptr)
+        for (const std::string& e : report->errors) grading_errors.push_back({"stale reference images", e});
+    if (!grading_errors.empty()) {
+        suites << "  <testsuite name=\"grader\" tests=\"" << grading_errors.size() << "\" failures=\"0\" errors=\""
+               << grading_errors.size() << "\">\n";
+        for (const auto& [kind, text] : grading_errors)
+            suites << "    <testcase classname=\"grader\" name=\"" << xml_text(kind) << "\">\n      <error type=\"grader\" message=\""
+                   << xml_text(first_line(text)) << "\">" << xml_text(text) << "</error>\n    </testcase>\n";
+        suites << "  </testsuite>\n";
+        total += int(grading_errors.size()), errors += int(grading_errors.size());
     }
     if (lesson != nullptr) suites << junit_lesson_suite(*lesson, total, errors);
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"grader\" tests=\"" << total
         << "\" failures=\"" << failures << "\" errors=\"" << errors << "\" time=\""
         << number(report != nullptr ? report->seconds : 0.0) << "\">\n"
-        << suites.str() << "</testsuites>\n";
+        << "  <properties>\n    <property name=\"grader_version\" value=\"" << xml_text(RT_VERSION) << "\"/>\n";
+    if (report != nullptr) {
+        out << "    <property name=\"seed\" value=\"" << report->seed << "\"/>\n"
+            << "    <property name=\"manifest_sha256\" value=\"" << xml_text(report->manifest_sha256) << "\"/>\n";
+        for (const GradedFile& f : report->files)
+            out << "    <property name=\"sha256 " << xml_text(f.name) << "\" value=\"" << xml_text(f.sha256) << "\"/>\n";
+    }
+    out << "  </properties>\n" << suites.str() << "</testsuites>\n";
     write_atomically(path, out.str());
 }
 

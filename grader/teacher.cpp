@@ -39,7 +39,7 @@ ManifestEntry render_one(const GradingSettings& settings, const std::string& nam
     Scene scene = info->make({});
     scene.camera = scene.camera.with_resolution(grading_width, grading_height);
     // The teacher's code renders in a worker too: the judge holds no exercise code at all.
-    const WorkerRender rendered = render_in_worker(settings, name);
+    const WorkerRender rendered = render_in_worker(settings, name, settings.worker);
     if (!rendered.ok) throw std::runtime_error(rendered.message);
     const CheckedRender& render = rendered.render;
     if (render.nan_pixels > 0 || render.infinite_pixels > 0)

@@ -29,6 +29,20 @@ void describe_end(const WorkerEnd& end, WorkerTrouble& t) {
     }
 }
 
+// What the unchanged stub of f answers: rt::inf for an intersect, 0 for
+// diffuse_shader, the zero vector for the rest.
+bool is_stub_answer(wire::Function f, const std::string& value) {
+    wire::Reader in(value);
+    if (value.size() == sizeof(double)) {
+        const double x = in.f64();
+        const bool intersect = f == wire::Function::sphere_intersect || f == wire::Function::plane_intersect ||
+                               f == wire::Function::box_intersect;
+        return intersect ? x == inf : x == 0.0;
+    }
+    const Vec3 a = in.vec();
+    return a.x == 0.0 && a.y == 0.0 && a.z == 0.0;
+}
+
 }  // namespace
 
 WorkerTrouble trouble_from_end(const WorkerEnd& end) {
@@ -113,7 +127,9 @@ std::string WorkerLink::call(wire::Function f, const std::string& request, std::
         }
         if (status != std::uint8_t(wire::Status::value)) throw wire::WireError("an unknown answer");
         if (in.remaining() != value_size) throw wire::WireError("an answer of the wrong size");
-        return answer.substr(answer.size() - std::size_t(in.remaining()));
+        std::string value = answer.substr(answer.size() - std::size_t(in.remaining()));
+        if (is_stub_answer(f, value)) ++timing.stub_answers;
+        return value;
     } catch (const wire::WireError& e) {
         lose(WorkerTrouble::Kind::malformed, f, e.what());
     }

@@ -39,9 +39,13 @@ struct StudentThrew : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// How much processor time the calls of one function took (in the worker).
+// The calls of one function during a check: how many, how much processor
+// time they took in the worker, and how many answered what the unchanged
+// stub answers (rt::inf, 0 or the zero vector): "not implemented yet" is
+// said only of a function that gave no other answer.
 struct CallTiming {
     long long calls = 0;
+    long long stub_answers = 0;
     double seconds = 0.0;
 };
 
