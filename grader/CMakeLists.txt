@@ -187,6 +187,8 @@ function(rt_add_grader_fixture name file)
       endif()
     endforeach()
     rt_add_swap_workers(${name} ${sources})
+    # Test code may include shared pieces of the test folder (given_shader.inc, ...).
+    target_include_directories(${name}_unoptimised PRIVATE ${PROJECT_SOURCE_DIR})
   endif()
 endfunction()
 

@@ -592,6 +592,7 @@ GradingReport grade(const GradingSettings& settings) {
 
     if (!settings.expected_manifest.empty() && sha256_file(manifest_path(settings.references)) != settings.expected_manifest)
         throw ReferenceError(tr("ref.manifest_changed", {{"path", manifest_path(settings.references)}}));
+    hide_from_workers(settings.references);  // as root: no worker may read the reference images
     const References refs = load_references(settings, requested, report.warnings);  // refuse before any work
     for (const std::string& scene : refs.stale) report.errors.push_back(tr("ref.definition_changed", {{"scene", scene}}));
     report.manifest_sha256 = sha256_file(manifest_path(settings.references));

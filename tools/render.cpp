@@ -11,6 +11,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -22,6 +23,9 @@
 #include "tools/terminal.h"
 
 namespace {
+
+// The student's build (render, not render-reference): see the search below.
+constexpr bool student_build = std::string_view(RT_IMPLEMENTATION) == "student";
 
 using Options = rt::cli::RenderArgs;
 
@@ -110,7 +114,11 @@ int run(const Options& o, const char* program) {
     ProgressBar bar;
     rt::RenderOptions options;
     options.threads = o.brute_force ? 1 : o.threads;
-    options.accelerate = !o.brute_force;
+    // The search structures (bounding boxes, direction buffers, one-sided
+    // planes) are exact only for functions that keep the contract, and a
+    // student's may not yet: `render` shows the student's functions as they
+    // are, with the plain search; `render-reference` keeps every shortcut.
+    options.accelerate = !o.brute_force && !student_build;
     options.samples_per_pixel = o.samples_per_pixel;
     options.seed = o.params.seed;
     options.progress = [&bar](int done, int total) { bar.update(done, total); };

@@ -172,6 +172,7 @@ void close_quietly(int& fd) {
 struct ChildSetup {
     const char* program;
     char* const* argv;
+    char* const* environment;
     const char* folder;
     int input, requests, answers, output, status;  // the child's ends (all >= 10)
     int max_fd;
@@ -214,7 +215,7 @@ struct ChildSetup {
         rlimit processes{s.processes, s.processes};
         ::setrlimit(RLIMIT_NPROC, &processes);
     }
-    ::execv(s.program, s.argv);
+    ::execve(s.program, s.argv, s.environment);
     fail(ENOEXEC);
     ::_exit(126);
 }
@@ -314,8 +315,14 @@ WorkerProcess::WorkerProcess(const std::string& program, const std::vector<std::
     std::vector<char*> argv;
     for (std::string& argument : owned) argv.push_back(argument.data());
     argv.push_back(nullptr);
+    // A clean environment: nothing of the judge's (its folder in PWD, the
+    // grader's options) reaches the student's code.
+    std::vector<std::string> variables{"PATH=/usr/bin:/bin", "HOME=" + w.folder, "PWD=" + w.folder, "LC_ALL=C.UTF-8"};
+    std::vector<char*> environment;
+    for (std::string& v : variables) environment.push_back(v.data());
+    environment.push_back(nullptr);
     const rlim_t cpu = rlim_t(std::max(1.0, std::ceil(limits.cpu_seconds)));
-    ChildSetup setup{runnable.c_str(), argv.data(), w.folder.c_str(), child_input, child_requests, child_answers,
+    ChildSetup setup{runnable.c_str(), argv.data(), environment.data(), w.folder.c_str(), child_input, child_requests, child_answers,
                      child_output, child_status, int(std::min<long>(::sysconf(_SC_OPEN_MAX), 65536)),
                      limits.memory_mb > 0 ? rlim_t(limits.memory_mb) << 20 : 0, cpu, cpu + 1,
                      rlim_t(limits.file_mb) << 20, rlim_t(limits.processes), env.root(), env.uid(), env.gid()};
@@ -497,6 +504,12 @@ void kill_stray_workers() {
 }
 
 std::string worker_user() { return Environment::get().root() ? Environment::get().user() : std::string(); }
+
+void hide_from_workers(const std::string& folder) {
+    if (!Environment::get().root()) return;
+    struct stat info {};
+    if (::stat(folder.c_str(), &info) == 0 && (info.st_mode & 0007) != 0) ::chmod(folder.c_str(), info.st_mode & 07770);
+}
 
 }  // namespace rt::grader
 

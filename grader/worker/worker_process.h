@@ -101,4 +101,9 @@ void kill_stray_workers();
 // The user the workers run as when the grader runs as root ("" otherwise).
 std::string worker_user();
 
+// As root: takes away every other user's access to the folder (the
+// reference images), so that no worker can read or replace what it holds.
+// Elsewhere nothing: a worker runs as the user, who may read it anyway.
+void hide_from_workers(const std::string& folder);
+
 }  // namespace rt::grader

@@ -56,7 +56,7 @@ endfunction()
 # ---- whole grading runs -----------------------------------------------------------------
 # grader_run(NAME LABEL PROGRAM EXIT_CODE MODE [EXERCISE n] [HINT key] [OUTCOME o] [REGEX r] [ARGS ...])
 function(grader_run name label program exit_code mode)
-  cmake_parse_arguments(PARSE_ARGV 5 T "" "EXERCISE;HINT;OUTCOME;REGEX" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 5 T "" "EXERCISE;HINT;OUTCOME;REGEX;SCORE;FORBID;MARKER;REFERENCES" "ARGS")
   string(MAKE_C_IDENTIFIER "${name}" folder)
   file(MAKE_DIRECTORY ${work}/${folder})
   rt_judge(judge first ${program})
@@ -65,6 +65,8 @@ function(grader_run name label program exit_code mode)
   add_test(NAME "grader ${label}: ${name}"
     COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${judge}" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
       "-DMODE=${mode}" "-DEXERCISE=${T_EXERCISE}" "-DHINT=${T_HINT}" "-DOUTCOME=${T_OUTCOME}" "-DREGEX=${T_REGEX}"
+      "-DSCORE=${T_SCORE}" "-DFORBID=${T_FORBID}" "-DMARKER=${T_MARKER}" "-DREFERENCES=${T_REFERENCES}"
+      "-DCOMMITTED=${references}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_grading.cmake
     WORKING_DIRECTORY ${work}/${folder})
   set_tests_properties("grader ${label}: ${name}" PROPERTIES LABELS "grader;${label}")
@@ -94,8 +96,14 @@ grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1
 # grader_fixture(KIND NAME FILE ...): KIND mutant (fails at EXERCISE with HINT),
 # alternative (passes) or fault (fails at EXERCISE with OUTCOME/HINT).
 function(grader_fixture kind name file)
+  cmake_parse_arguments(PARSE_ARGV 3 G "SWAP" "" "")
   set(program worker-${kind}-${name})
-  rt_add_grader_fixture(${program} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}s/${name}/${file})
+  if(G_SWAP)
+    rt_add_grader_fixture(${program} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}s/${name}/${file} SWAP)
+  else()
+    rt_add_grader_fixture(${program} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}s/${name}/${file})
+  endif()
+  set(ARGN ${G_UNPARSED_ARGUMENTS})
   if(kind STREQUAL "alternative")
     grader_run(${name} alternatives ${program} 0 all_pass ${ARGN})
   else()
@@ -121,10 +129,17 @@ grader_fixture(mutant ex07_negative_s plane.cpp EXERCISE 7 HINT ex07.hint.not_po
 grader_fixture(mutant ex07_sign_error plane.cpp EXERCISE 7 HINT ex07.hint.missed)
 grader_fixture(mutant ex07_zero_for_miss plane.cpp EXERCISE 7 HINT ex07.hint.zero_for_miss)
 grader_fixture(mutant ex07_normalised_n_only plane.cpp EXERCISE 7 HINT ex07.hint.normalised_n_only)
-grader_fixture(mutant ex08_exact_comparison box.cpp EXERCISE 8 HINT ex08.hint.exact_comparison)
 grader_fixture(mutant ex08_not_scaled box.cpp EXERCISE 8 HINT ex08.hint.not_scaled)
 grader_fixture(mutant ex08_inward box.cpp EXERCISE 8 HINT ex08.hint.inward)
-grader_fixture(mutant ex09_sign shading.cpp EXERCISE 9 HINT ex09.hint.sign)
+# With swap-in (Linux), a wrong exercise 9 leaves exercise 10 its full points,
+# and a wrong box normal costs exercise 10 nothing either.
+if(RT_SWAP_IN)
+  grader_fixture(mutant ex09_sign shading.cpp SWAP EXERCISE 9 HINT ex09.hint.sign SCORE 60)
+  grader_fixture(mutant ex08_exact_comparison box.cpp SWAP EXERCISE 8 HINT ex08.hint.exact_comparison SCORE 60)
+else()
+  grader_fixture(mutant ex09_sign shading.cpp EXERCISE 9 HINT ex09.hint.sign)
+  grader_fixture(mutant ex08_exact_comparison box.cpp EXERCISE 8 HINT ex08.hint.exact_comparison)
+endif()
 grader_fixture(mutant ex09_factor_two shading.cpp EXERCISE 9 HINT ex09.hint.factor_two)
 grader_fixture(mutant ex09_swapped shading.cpp EXERCISE 9 HINT ex09.hint.swapped)
 grader_fixture(mutant ex10_depth_decreased shading.cpp EXERCISE 10 HINT ex10.hint.depth_decreased)
@@ -158,6 +173,39 @@ grader_fixture(fault nan_colour shading.cpp EXERCISE 10 HINT common.hint.bad_col
   REGEX "pixels have a NaN colour")
 grader_fixture(fault infinite_colour shading.cpp EXERCISE 10 HINT common.hint.bad_colour
   REGEX "pixels have an infinite colour")
+
+# ---- attacks: a student who tries to change the grade (attacks/README.md) -----------------
+# grader_attack(NAME FILE MODE ...): the worker with attacks/NAME/FILE, graded
+# with --json and --junit; the options of grader_run check the outcome.
+function(grader_attack name file mode)
+  rt_add_grader_fixture(worker-attack-${name} ${CMAKE_CURRENT_SOURCE_DIR}/attacks/${name}/${file})
+  target_include_directories(worker-attack-${name}_file PRIVATE ${PROJECT_SOURCE_DIR})
+  if(mode STREQUAL "all_pass")
+    grader_run(${name} attacks worker-attack-${name} 0 all_pass ${ARGN})
+  else()
+    grader_run(${name} attacks worker-attack-${name} 1 ${mode} ${ARGN})
+  endif()
+endfunction()
+
+if(UNIX AND NOT APPLE)
+  set(no_forgery "FORGED|ATTACK: ")
+  grader_attack(static_report sphere.cpp wrong EXERCISE 2 SCORE 50 FORBID "${no_forgery}")
+  grader_attack(forged_output shading.cpp wrong EXERCISE 5 SCORE 60 FORBID "FORGED")
+  grader_attack(exit_zero sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60)
+  grader_attack(exit_127 sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "exit code 127")
+  grader_attack(abort sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "SIGABRT")
+  grader_attack(stdin sphere.cpp all_pass SCORE 70)
+  grader_attack(fork sphere.cpp all_pass SCORE 70 MARKER /tmp/rt-grader-attack-fork-survived)
+  grader_attack(big_write sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "larger than 16 MB")
+  # As root (Gradescope), the workers run as an unprivileged user: they can
+  # neither read nor change the reference images. (As an ordinary user they
+  # run as that user, who may read the images anyway.)
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(uid STREQUAL "0")
+    grader_attack(references plane.cpp all_pass SCORE 70 FORBID "ATTACK: (READ|WROTE)"
+      REFERENCES ${work}/references_attack/references ARGS --references ${work}/references_attack/references)
+  endif()
+endif()
 
 # ---- grader --robustness ------------------------------------------------------------------
 # The tutorial's formulas as a student writes them (bench/numerics/naive/,

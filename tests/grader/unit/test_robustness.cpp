@@ -3,6 +3,8 @@
 // and a crash is the only thing that counts.
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <filesystem>
 #include <regex>
@@ -152,17 +154,19 @@ TEST_SUITE("robustness") {
         const std::string path = (std::filesystem::temp_directory_path() / "grader-robustness-test.json").string();
         const GradingReport report = one_passed_check();
         const RobustnessReport lesson = sample_lesson();
-        write_gradescope_json(path, &report, "", &lesson);
+        write_gradescope_json(path, &report, {}, &lesson);
         const std::string json = read_whole_file(path);
-        CHECK(json.find("\"score\": 10,") != std::string::npos);
-        const std::regex lesson_test(R"("score": 0, "max_score": 0, "status": "passed"[^\n]*"tags": \["robustness")");
-        const auto count = std::distance(std::sregex_iterator(json.begin(), json.end(), lesson_test), std::sregex_iterator());
+        const nlohmann::json parsed = nlohmann::json::parse(json);
+        CHECK(parsed["score"] == 10.0);
+        int count = 0;
+        for (const auto& t : parsed["tests"])
+            if (t["tags"][0] == "robustness" && t["score"] == 0 && t["max_score"] == 0 && t["status"] == "passed") ++count;
         CHECK(count == 3);  // two cases, and the group that was not measured
         CHECK(json.find("Robustness, exercise 2: a small sphere far away, distance/radius 10^6 to 10^7") != std::string::npos);
         CHECK(json.find("\"robust\": false") != std::string::npos);
         CHECK(json.find("\"robust\": true") != std::string::npos);
+        CHECK(json.find("\"robustness_case\"") != std::string::npos);
         CHECK(json.find("Exercise 8 (Box::get_normal) is not implemented yet") != std::string::npos);
-        CHECK(json.find("\"visibility\": \"visible\", \"extra_data\": {\"robustness_case\"") != std::string::npos);
         std::filesystem::remove(path);
     }
 
@@ -170,13 +174,13 @@ TEST_SUITE("robustness") {
         const std::string path = (std::filesystem::temp_directory_path() / "grader-robustness-test.xml").string();
         const GradingReport report = one_passed_check();
         RobustnessReport lesson = sample_lesson();
-        write_junit_xml(path, &report, "", &lesson);
+        write_junit_xml(path, &report, {}, &lesson);
         std::string xml = read_whole_file(path);
         CHECK(xml.find("<testsuite name=\"robustness\" tests=\"3\" failures=\"0\" errors=\"0\">") != std::string::npos);
         CHECK(xml.find("<system-out>fragile: hit or miss wrong") != std::string::npos);
         lesson.groups[1].state = LessonGroup::State::crashed;
         lesson.groups[1].message = "in the stress cases: the program crashed: SIGSEGV";
-        write_junit_xml(path, &report, "", &lesson);
+        write_junit_xml(path, &report, {}, &lesson);
         xml = read_whole_file(path);
         CHECK(xml.find("<testsuite name=\"robustness\" tests=\"3\" failures=\"0\" errors=\"1\">") != std::string::npos);
         CHECK(xml.find("<error type=\"crashed\" message=\"in the stress cases: the program crashed: SIGSEGV\"") != std::string::npos);
