@@ -63,6 +63,11 @@ bool ExerciseResult::unit_checks_crashed() const {
     });
 }
 
+bool ExerciseResult::unit_checks_blocked() const {
+    return std::any_of(checks.begin(), checks.end(),
+                       [](const CheckResult& c) { return !c.image && c.outcome == Outcome::blocked; });
+}
+
 bool GradingReport::all_passed() const {
     return std::all_of(exercises.begin(), exercises.end(), [](const ExerciseResult& e) { return e.passed(); });
 }
@@ -424,7 +429,7 @@ ImageChecks plan_image_checks(const GradingSettings& settings, const std::vector
             if (!swap) check.blocked_by = image_blockers(*find_graded_scene(scene), number, units);
             if (units.at(number).unit_checks_crashed()) {
                 check.outcome = Outcome::blocked, check.blocked_by = {number}, check.message = tr("ui.image_own_crash");
-            } else if (units.at(number).not_implemented) {
+            } else if (units.at(number).not_implemented && !units.at(number).unit_checks_blocked()) {
                 check.outcome = Outcome::failed, check.hint = std::string(e.id) + ".hint.not_implemented";
                 check.message = with_hint(tr("ui.image_not_implemented", {{"function", std::string(e.function)}}), check.hint);
             } else if (!check.blocked_by.empty()) {
@@ -437,7 +442,9 @@ ImageChecks plan_image_checks(const GradingSettings& settings, const std::vector
     return plan;
 }
 
-bool decided(const CheckResult& c) { return c.outcome == Outcome::blocked || c.outcome == Outcome::failed; }
+bool decided(const CheckResult& c) {
+    return c.outcome == Outcome::blocked || c.outcome == Outcome::failed || !c.counted;
+}
 
 // The exercises other than `self` that rendering the scene runs and that do not pass their checks.
 std::vector<int> failing_others(const GradedScene& scene, int self, const std::map<int, ExerciseResult>& units) {

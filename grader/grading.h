@@ -48,6 +48,7 @@ struct ExerciseResult {
     bool passed() const;
     bool unit_checks_passed() const;
     bool unit_checks_crashed() const;  // a crash or a time-out in the unit checks
+    bool unit_checks_blocked() const;  // some wait for another exercise
 };
 
 struct GradingSettings {

@@ -42,7 +42,9 @@ bool has(const ExerciseResult& e, Outcome outcome) {
 
 std::pair<std::string, Tone> verdict(const ExerciseResult& e) {
     if (e.passed()) return {tr("ui.verdict.passed"), Tone::good};
-    if (e.not_implemented) return {tr("ui.verdict.not_implemented"), Tone::waiting};
+    // Stub-like answers of checks that wait for another exercise may be that
+    // exercise's doing: then the table says what it waits for.
+    if (e.not_implemented && !has(e, Outcome::blocked)) return {tr("ui.verdict.not_implemented"), Tone::waiting};
     if (has(e, Outcome::crashed)) return {tr("ui.verdict.crashed"), Tone::bad};
     if (has(e, Outcome::timed_out)) return {tr("ui.verdict.timed_out"), Tone::bad};
     if (has(e, Outcome::failed)) return {tr("ui.verdict.failed"), Tone::bad};

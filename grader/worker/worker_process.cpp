@@ -251,12 +251,14 @@ struct WorkerProcess::Impl {
             const int answer_index = !interactive && answers_fd >= 0 ? n : -1;
             if (answer_index >= 0) fds[n++] = {answers_fd, POLLIN, 0};
             if (n == 0) return;
-            const int wake_index = n;
-            fds[n++] = {wake_read, POLLIN, 0};
+            // Once woken (the worker is gone), only what is already waiting
+            // is read: a process it left behind may hold the pipes open.
+            const int wake_index = woken ? -1 : n;
+            if (!woken) fds[n++] = {wake_read, POLLIN, 0};
             const int ready = ::poll(fds, nfds_t(n), woken ? 0 : -1);
             if (ready < 0 && errno == EINTR) continue;
             if (ready <= 0 && woken) return;  // nothing more is waiting
-            if (fds[wake_index].revents != 0) woken = true;
+            if (wake_index >= 0 && fds[wake_index].revents != 0) woken = true;
             auto take = [&](int index, int& fd, auto&& keep) {
                 if (index < 0 || fds[index].revents == 0) return;
                 const ssize_t got = ::read(fd, buffer, sizeof buffer);

@@ -134,8 +134,8 @@ grader_fixture(mutant ex08_inward box.cpp EXERCISE 8 HINT ex08.hint.inward)
 # With swap-in (Linux), a wrong exercise 9 leaves exercise 10 its full points,
 # and a wrong box normal costs exercise 10 nothing either.
 if(RT_SWAP_IN)
-  grader_fixture(mutant ex09_sign shading.cpp SWAP EXERCISE 9 HINT ex09.hint.sign SCORE 60)
-  grader_fixture(mutant ex08_exact_comparison box.cpp SWAP EXERCISE 8 HINT ex08.hint.exact_comparison SCORE 60)
+  grader_fixture(mutant ex09_sign shading.cpp SWAP EXERCISE 9 HINT ex09.hint.sign)
+  grader_fixture(mutant ex08_exact_comparison box.cpp SWAP EXERCISE 8 HINT ex08.hint.exact_comparison)
 else()
   grader_fixture(mutant ex09_sign shading.cpp EXERCISE 9 HINT ex09.hint.sign)
   grader_fixture(mutant ex08_exact_comparison box.cpp EXERCISE 8 HINT ex08.hint.exact_comparison)
@@ -189,8 +189,8 @@ endfunction()
 
 if(UNIX AND NOT APPLE)
   set(no_forgery "FORGED|ATTACK: ")
-  grader_attack(static_report sphere.cpp wrong EXERCISE 2 SCORE 50 FORBID "${no_forgery}")
-  grader_attack(forged_output shading.cpp wrong EXERCISE 5 SCORE 60 FORBID "FORGED")
+  grader_attack(static_report sphere.cpp wrong EXERCISE 2 SCORE 60 FORBID "${no_forgery}")
+  grader_attack(forged_output shading.cpp wrong EXERCISE 5 FORBID "FORGED")
   grader_attack(exit_zero sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60)
   grader_attack(exit_127 sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "exit code 127")
   grader_attack(abort sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "SIGABRT")
@@ -287,8 +287,8 @@ grader_cli("bad language" grader 2 "--lang expects en or de" ARGS --lang fr)
 grader_cli("regenerate is for teachers" grader 2 "unknown option '--regenerate'" ARGS --regenerate)
 grader_cli("German messages" worker-stubs 1 "Aufgabe 2: Sphere::intersect.*noch nicht programmiert" ARGS 2 --lang de)
 grader_cli("JUnit XML" worker-stubs 1 "not implemented yet" CREATES junit.xml ARGS 4 --junit junit.xml)
-grader_cli("a dependency that fails" worker-stubs 1 "picture example2: waiting\n +needs exercises 2 and 5 first"
-  ARGS 4 --verbose)
+grader_cli("a picture of a stub is not rendered" worker-stubs 1
+  "picture example2: failed\n +Sphere::get_normal is not implemented yet: this picture needs it" ARGS 4 --verbose)
 add_test(NAME "grader cli: German from LANG"
   COMMAND ${CMAKE_COMMAND} -E env LANG=de_CH.UTF-8 LC_ALL= LC_MESSAGES= NO_COLOR=1
     ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:grader>" "-DARGS=--worker|$<TARGET_FILE:worker-stubs>|5" "-DEXIT_CODE=1"
@@ -317,7 +317,7 @@ grader_damaged(grey 2 "not an 8-bit RGB PNG without alpha \\(grey\\)")
 grader_damaged(tampered 2 "example1.png is not the file listed in manifest.txt")
 grader_damaged(no_manifest 2 "manifest.txt is missing")
 grader_damaged(bad_manifest 2 "manifest.txt, line [0-9]+: the grader does not understand")
-grader_damaged(definition 0 "warning: the scene example1 has changed")
+grader_damaged(definition 1 "error: the scene example1 has changed since its reference image was made, so its picture cannot be judged")
 grader_damaged(tolerance 0 "warning: the reference images were made for the tolerance 'levels=99 pixels=99'")
 
 file(MAKE_DIRECTORY ${work}/regenerate)

@@ -20,8 +20,7 @@ double Sphere::intersect(const Vec3& v, const Vec3& w) const {
 // p is a point on the sphere. Return the outward normal vector at p, of
 // length 1. Useful: normalize(a).
 Vec3 Sphere::get_normal(const Vec3& p) const {
-    // TODO(ex04): replace this line with your code.
-    return {0.0, 0.0, 0.0};  // the zero vector: no light will fall on the sphere
+    return normalize(p - m);  // (exercise 4 done, so that only exercise 2 is a stub)
 }
 
 }  // namespace rt
