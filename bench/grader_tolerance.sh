@@ -20,11 +20,16 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 printf '%-40s %-9s %6s %6s %6s %6s %6s %6s %6s %4s\n' fixture scene ">0" ">1" ">2" ">4" ">8" ">16" ">64" max
-for program in "$build/bin/grader-reference" "$fixtures"/grader-alternative-* "$fixtures"/grader-mutant-*; do
+# The workers render as they do for the grader: the answer on descriptor 4
+# is a frame (4 bytes of length, then grader/worker/render_answer.cpp's 89
+# bytes of counts, then the raw pixels).
+for program in "$build/bin/grader-worker-reference" "$fixtures"/worker-alternative-* "$fixtures"/worker-mutant-*; do
+    case "$program" in *-swap-*) continue ;; esac
     name=$(basename "$program")
     for scene in example1 example2 example3 example4 example5 main; do
-        if "$program" --internal-child render "$scene" --result "$work/r" --pixels "$work/p" >/dev/null 2>&1 \
-            && grep -q '^done' "$work/r"; then
+        if "$program" render "$scene" 3</dev/null 4>"$work/answer" >/dev/null 2>&1 \
+            && [ "$(od -An -tu1 -j4 -N1 "$work/answer" | tr -d ' ')" = 0 ]; then
+            tail -c +94 "$work/answer" > "$work/p"
             numbers=$("$diff" "$work/p" "grader/references/$scene.png")
         else
             numbers="(crashed)"

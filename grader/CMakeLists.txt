@@ -39,7 +39,7 @@ add_library(grader_core OBJECT
   checks/ex07_plane_intersect.cpp checks/ex08_box_normal.cpp checks/ex09_reflected_direction.cpp
   checks/ex10_reflection_shader.cpp
   child.cpp child_support.cpp doctest_main.cpp process.cpp
-  worker/link.cpp worker/worker_process.cpp
+  worker/link.cpp worker/worker_process_posix.cpp worker/worker_process_windows.cpp
   robustness.cpp lesson.cpp
   grading.cpp image_compare.cpp references.cpp report.cpp report_files.cpp
   options.cpp program.cpp scoring.cpp teacher.cpp)

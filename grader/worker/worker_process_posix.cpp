@@ -12,9 +12,8 @@
 #include <set>
 #include <thread>
 
-#if defined(_WIN32)
-#include "grader/worker/worker_process_windows.inc"
-#else
+// The POSIX side (Linux, macOS); worker_process_windows.cpp is the other.
+#if !defined(_WIN32)
 #include <dirent.h>
 #include <fcntl.h>
 #include <grp.h>
