@@ -4,8 +4,9 @@
 #
 #   tools/setup.sh               (from the project folder)
 #
-# Needs a C++20 compiler and CMake >= 3.25. The three libraries come from the
-# system's packages: doctest, stb (stb_image_write.h) and libpng.
+# Needs a C++20 compiler and CMake >= 3.25. The libraries come from the
+# system's packages: doctest, stb (stb_image_write.h), libpng and
+# nlohmann-json (the grader's report files); python3 runs the sheets' tests.
 set -eu
 cd "$(dirname "$0")/.."
 
@@ -19,7 +20,7 @@ command -v c++ >/dev/null 2>&1 || command -v g++ >/dev/null 2>&1 || command -v c
 # ---- libraries ----------------------------------------------------------------
 if command -v dpkg-query >/dev/null 2>&1; then
     missing=""
-    for package in doctest-dev libstb-dev libpng-dev; do
+    for package in doctest-dev libstb-dev libpng-dev nlohmann-json3-dev python3; do
         dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing="$missing $package"
     done
     if [ -n "$missing" ]; then
@@ -36,7 +37,7 @@ and run tools/setup.sh again."
     fi
 elif command -v brew >/dev/null 2>&1; then
     # stb is header-only; where Homebrew has no package for it, vcpkg does (see README.md).
-    for package in doctest libpng; do
+    for package in doctest libpng nlohmann-json; do
         brew list --versions "$package" >/dev/null 2>&1 || { say "setup: brew install $package"; brew install "$package"; }
     done
 else

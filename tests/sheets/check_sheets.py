@@ -87,9 +87,13 @@ class Checker:
         return "\n".join(texts)
 
     def _read_stubs(self):
-        """Exercise number -> (file, qualified function name, signature) from student/*.cpp."""
+        """Exercise number -> (file, qualified function name, signature) from the stubs.
+
+        Read from the pristine copy tests/grader/stubs/ (which .ci/run keeps
+        equal to student/), so that the check says the same after a student
+        has filled in student/. Reported as student/NAME, as the sheets say."""
         stubs = {}
-        for path in sorted((self.repo / "student").glob("*.cpp")):
+        for path in sorted((self.repo / "tests" / "grader" / "stubs").glob("*.cpp")):
             lines = path.read_text(encoding="utf-8").splitlines()
             for k, line in enumerate(lines):
                 m = re.match(r"//\s*Exercise (\d+) \(Aufgabe \1\)", line)
@@ -100,10 +104,10 @@ class Checker:
                         continue
                     sig = follow.rstrip().rstrip("{").rstrip()
                     name = re.search(r"([A-Za-z_]\w*(?:::[A-Za-z_]\w*)?)\s*\(", sig).group(1)
-                    stubs[int(m.group(1))] = (self.rel(path), name, sig)
+                    stubs[int(m.group(1))] = ("student/" + path.name, name, sig)
                     break
         if not stubs:
-            self.error("student/", "no 'Exercise N (Aufgabe N)' comments found in student/*.cpp")
+            self.error("student/", "no 'Exercise N (Aufgabe N)' comments found in tests/grader/stubs/*.cpp")
         return stubs
 
     # ---- one sheet ----

@@ -16,7 +16,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-COPIED = ["CMakeLists.txt", "core", "student", "reference", "tools", "grader", "exercises", "tests/sheets"]
+COPIED = ["CMakeLists.txt", "core", "student", "reference", "tools", "grader", "exercises", "tests/sheets",
+          "tests/grader/stubs"]
 
 # (what is broken, file, text to replace ("" writes the file anew, None deletes it), replacement, expected message)
 MUTANTS = [
@@ -48,7 +49,7 @@ MUTANTS = [
     ("a student sheet links to solutions", "exercises/en/01-introduction.md", "[Index](../README.md)",
      "[Index](solutions/03-sphere-solutions.md)", "links to the solutions"),
     ("a solutions file is missing", "exercises/de/solutions/06-quader-loesungen.md", None, None, "no solutions file"),
-    ("the stub's signature changed", "student/plane.cpp",
+    ("the stub's signature changed", "tests/grader/stubs/plane.cpp",
      "double Plane::intersect(const Vec3& v, const Vec3& w) const {",
      "double Plane::intersect(const Vec3& origin, const Vec3& w) const {", "does not name the exact signature"),
     ("the grader folder is gone", "grader", None, None, "there is no grader/ folder"),
