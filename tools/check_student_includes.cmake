@@ -6,8 +6,10 @@
 #
 #   cmake -DCOMPILER=c++ -DSOURCE=student/sphere.cpp -DCONTRACT=build/contract
 #         -DSYSTEM="dir;dir;..." -DSTAMP=... -P check_student_includes.cmake
-# SYSTEM: the compiler's own include folders (CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES).
+# SYSTEM: the compiler's own include folders (CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES),
+# separated by ";" or ",".
 cmake_minimum_required(VERSION 3.25)
+string(REPLACE "," ";" SYSTEM "${SYSTEM}")
 get_filename_component(source_name ${SOURCE} NAME)
 file(READ ${SOURCE} text)
 if(text MATCHES "incbin")

@@ -56,7 +56,7 @@ endfunction()
 # ---- whole grading runs -----------------------------------------------------------------
 # grader_run(NAME LABEL PROGRAM EXIT_CODE MODE [EXERCISE n] [HINT key] [OUTCOME o] [REGEX r] [ARGS ...])
 function(grader_run name label program exit_code mode)
-  cmake_parse_arguments(PARSE_ARGV 5 T "" "EXERCISE;HINT;OUTCOME;REGEX;SCORE;FORBID;MARKER;REFERENCES" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 5 T "" "EXERCISE;HINT;OUTCOME;REGEX;SCORE;FORBID;MARKER;REFERENCES;VALIDATE" "ARGS")
   string(MAKE_C_IDENTIFIER "${name}" folder)
   file(MAKE_DIRECTORY ${work}/${folder})
   rt_judge(judge first ${program})
@@ -66,13 +66,17 @@ function(grader_run name label program exit_code mode)
     COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${judge}" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
       "-DMODE=${mode}" "-DEXERCISE=${T_EXERCISE}" "-DHINT=${T_HINT}" "-DOUTCOME=${T_OUTCOME}" "-DREGEX=${T_REGEX}"
       "-DSCORE=${T_SCORE}" "-DFORBID=${T_FORBID}" "-DMARKER=${T_MARKER}" "-DREFERENCES=${T_REFERENCES}"
-      "-DCOMMITTED=${references}"
+      "-DCOMMITTED=${references}" "-DVALIDATE=${T_VALIDATE}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_grading.cmake
     WORKING_DIRECTORY ${work}/${folder})
   set_tests_properties("grader ${label}: ${name}" PROPERTIES LABELS "grader;${label}")
 endfunction()
 
-grader_run("every exercise passes" reference grader-reference 0 all_pass
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(validate "${Python3_EXECUTABLE}|${CMAKE_CURRENT_SOURCE_DIR}/check_report_files.py")
+endif()
+grader_run("every exercise passes" reference grader-reference 0 all_pass SCORE 70 VALIDATE "${validate}"
   REGEX "Sphere::intersect +13/13 +1/1 +passed")
 grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
   REGEX "Alle hier geprüften Aufgaben sind bestanden")
@@ -89,7 +93,7 @@ if(NOT MSVC)
 endif()
 rt_add_worker(worker-stubs grader_pristine_stubs)
 set_target_properties(worker-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
-grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs
+grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs SCORE 0 VALIDATE "${validate}"
   REGEX "2 Sphere::intersect +[0-9]+/13 +0/1 +not implemented yet")
 
 # ---- fixtures -----------------------------------------------------------------------------
@@ -195,6 +199,10 @@ if(UNIX AND NOT APPLE)
   grader_attack(exit_127 sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "exit code 127")
   grader_attack(abort sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "SIGABRT")
   grader_attack(stdin sphere.cpp all_pass SCORE 70)
+  grader_attack(throwing_global box.cpp all_crash SCORE 0 VALIDATE "${validate}")
+  if(validate)
+    grader_attack(hostile_text shading.cpp wrong EXERCISE 5 OUTCOME crashed VALIDATE "${validate}")
+  endif()
   grader_attack(fork sphere.cpp all_pass SCORE 70 MARKER /tmp/rt-grader-attack-fork-survived)
   grader_attack(big_write sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "larger than 16 MB")
   # As root (Gradescope), the workers run as an unprivileged user: they can
@@ -206,6 +214,20 @@ if(UNIX AND NOT APPLE)
       REFERENCES ${work}/references_attack/references ARGS --references ${work}/references_attack/references)
   endif()
 endif()
+
+# A student file may include only the contract: the build refuses the teacher's solution.
+string(REPLACE ";" "," system_folders "${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}")
+add_test(NAME "grader attacks: including the teacher's solution is refused"
+  COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${CMAKE_COMMAND}"
+    "-DARGS=-DCOMPILER=${CMAKE_CXX_COMPILER}|-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/attacks/include_reference/sphere.cpp|-DCONTRACT=${CMAKE_BINARY_DIR}/contract|-DSYSTEM=${system_folders}|-DSTAMP=${work}/include_reference.stamp|-P|${PROJECT_SOURCE_DIR}/tools/check_student_includes.cmake"
+    "-DEXIT_CODE=1" "-DREGEX=it includes [^\n]*reference/sphere.cpp. A student file may include only the course's"
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+add_test(NAME "grader attacks: the stubs include only the contract"
+  COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${CMAKE_COMMAND}"
+    "-DARGS=-DCOMPILER=${CMAKE_CXX_COMPILER}|-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/stubs/shading.cpp|-DCONTRACT=${CMAKE_BINARY_DIR}/contract|-DSYSTEM=${system_folders}|-DSTAMP=${work}/stubs_include.stamp|-P|${PROJECT_SOURCE_DIR}/tools/check_student_includes.cmake"
+    "-DEXIT_CODE=0" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+set_tests_properties("grader attacks: including the teacher's solution is refused"
+  "grader attacks: the stubs include only the contract" PROPERTIES LABELS "grader;attacks")
 
 # ---- grader --robustness ------------------------------------------------------------------
 # The tutorial's formulas as a student writes them (bench/numerics/naive/,

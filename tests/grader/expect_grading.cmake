@@ -13,6 +13,9 @@
 #                (a process the student's code left behind would make it)
 #   REFERENCES / COMMITTED  (optional) a copy of the reference images the run
 #                used, which must still equal the committed ones
+#   VALIDATE     (optional) python3 and check_report_files.py: the files must
+#                parse as Gradescope and CI read them
+# MODE all_crash: every exercise has a crashed check, or waits for one (and the files are written).
 # The results file is written into the working directory as results.json.
 cmake_minimum_required(VERSION 3.25)  # string(JSON), IN_LIST
 include(${CMAKE_CURRENT_LIST_DIR}/../run_and_expect.cmake)
@@ -54,6 +57,14 @@ if(MARKER)
   if(EXISTS ${MARKER})
     message(FATAL_ERROR "a process of the student's code outlived the grading run (it made ${MARKER})")
   endif()
+endif()
+if(VALIDATE)
+  string(REPLACE "|" ";" VALIDATE "${VALIDATE}")
+  execute_process(COMMAND ${VALIDATE} results.json junit.xml RESULT_VARIABLE invalid OUTPUT_VARIABLE said ERROR_VARIABLE said)
+  if(invalid)
+    message(FATAL_ERROR "the report files do not read as Gradescope and CI read them:\n${said}")
+  endif()
+  message(STATUS "${said}")
 endif()
 string(JSON count LENGTH "${json}" tests)
 if(count EQUAL 0)
@@ -97,6 +108,11 @@ foreach(n IN LISTS exercises)
   endforeach()
   if(MODE STREQUAL "all_pass" AND NOT passes)
     message(FATAL_ERROR "exercise ${n} should pass, but: ${failing_${n}}\n${all}")
+  elseif(MODE STREQUAL "all_crash")
+    # Crashed, or waiting for an exercise that crashed (10 calls 8 and 9).
+    if(passes OR NOT ("crashed" IN_LIST outcomes_${n} OR "blocked" IN_LIST outcomes_${n}))
+      message(FATAL_ERROR "exercise ${n} has no crashed check: ${failing_${n}}")
+    endif()
   elseif(MODE STREQUAL "stubs")
     if(passes)
       message(FATAL_ERROR "exercise ${n} passes with the stubs")
