@@ -86,7 +86,15 @@ foreach(header IN LISTS RT_CONTRACT_HEADERS)
   configure_file(${header} ${CMAKE_BINARY_DIR}/contract/core/${name} COPYONLY)
 endforeach()
 add_library(rt_student OBJECT ${RT_STUDENT_SOURCES})
-target_include_directories(rt_student PRIVATE ${CMAKE_BINARY_DIR}/contract)
+target_include_directories(rt_student SYSTEM PRIVATE ${CMAKE_BINARY_DIR}/contract)  # SYSTEM: warnings only for the student's own lines
+# Warnings that catch this course's C++ traps in a student's file, as hints:
+# -Wfloat-conversion a double passed to C's int abs() (or stored in an int),
+# -Wabsolute-value (Clang) abs() of a double, -Wshadow a local variable that
+# hides a member (a local `m` or `r` in Sphere's functions).
+set(RT_STUDENT_WARNINGS
+  $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wfloat-conversion -Wshadow>
+  $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wabsolute-value>)
+target_compile_options(rt_student PRIVATE ${RT_STUDENT_WARNINGS})
 if(NOT MSVC)
   # The stubs do not use their arguments yet; that is no mistake of the student.
   target_compile_options(rt_student PRIVATE -Wno-unused-parameter)

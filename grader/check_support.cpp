@@ -55,6 +55,7 @@ Vec3 Random::in_cube(double half_side) {
 std::string show_number(double x) {
     if (std::isnan(x)) return "nan";
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    if (x == 0.0) return "0";  // also -0: the sign of zero means nothing to a student
     char text[40];
     std::snprintf(text, sizeof text, "%.10g", x);
     return text;
@@ -78,6 +79,17 @@ std::string expected_got(const std::string& expected, const std::string& got) {
 std::string random_case(int index, int count) {
     return tr("common.random_case",
               {{"index", std::to_string(index + 1)}, {"count", std::to_string(count)}, {"seed", std::to_string(check_seed())}});
+}
+
+bool float_precision(double got, double expected, double tolerance) {
+    if (!std::isfinite(got) || !std::isfinite(expected) || close(got, expected, tolerance)) return false;
+    return std::fabs(got - expected) <= 2e-6 * std::max(1.0, std::fabs(expected));
+}
+
+bool float_precision(const Vec3& got, const Vec3& expected, double tolerance) {
+    if (close(got, expected, tolerance)) return false;
+    auto within = [&](double g, double e) { return close(g, e, tolerance) || float_precision(g, e, tolerance); };
+    return within(got.x, expected.x) && within(got.y, expected.y) && within(got.z, expected.z);
 }
 
 bool close(double got, double expected, double tolerance) {

@@ -49,6 +49,11 @@ std::string random_case(int index, int count);
 bool close(double got, double expected, double tolerance = 1e-9);
 bool close(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
 
+// Not close, but within what a calculation in float (7 digits) gets: the
+// student computes in float somewhere (common.hint.float says so).
+bool float_precision(double got, double expected, double tolerance = 1e-9);
+bool float_precision(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
+
 // ---- failing ------------------------------------------------------------------------
 // Ends the running check: `hint` is a catalogue key ("ex02.hint.far_root"),
 // `details` says (in the current language) what was given, expected and got.

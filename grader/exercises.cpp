@@ -13,9 +13,10 @@ const std::vector<Exercise>& exercises() {
         {7, "ex07", "Plane::intersect", "plane.cpp", {"example3"}, {}},
         {8, "ex08", "Box::get_normal", "box.cpp", {"example4"}, {}},
         {9, "ex09", "reflected_direction", "shading.cpp", {"example5", "main"}, {}},
-        // The reflection checks look into mirror boxes: they call the box
-        // normal (8) and the reflected direction (9) too.
-        {10, "ex10", "reflection_shader", "shading.cpp", {"example5", "main"}, {8, 9}},
+        // The reflection checks look into mirror boxes, one of them lit: they
+        // call the diffuse light (5), the box normal (8) and the reflected
+        // direction (9) too.
+        {10, "ex10", "reflection_shader", "shading.cpp", {"example5", "main"}, {5, 8, 9}},
     };
     return list;
 }

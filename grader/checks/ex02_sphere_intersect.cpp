@@ -51,6 +51,11 @@ std::string_view diagnose(const Sphere& s, const Vec3& v, const Vec3& w, double 
         return r.real && (near(r.t0, 0.0) || near(r.t1, 0.0)) ? "ex02.hint.not_positive" : "ex02.hint.zero_for_miss";
     if (std::isinf(got)) return "ex02.hint.missed";
     if (!r.real) return "ex02.hint.discriminant";
+    if (expected != inf && float_precision(got, expected)) return "common.hint.float";
+    // w made a unit vector, but t not turned back into a multiple of w.
+    const double length = norm(w);
+    if (expected != inf && length != 1.0 && std::fabs(got - expected * length) <= 1e-6 * scale * length)
+        return "ex02.hint.unit_w";
     if (expected == inf && got < 1e-6 * scale) return "ex02.hint.self_hit";
     if (near(got, r.t1) && !near(r.t0, r.t1)) return expected == inf ? "ex02.hint.inside" : "ex02.hint.far_root";
     const Roots unit = roots(s, v, w, 1.0);

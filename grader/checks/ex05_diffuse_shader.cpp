@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/shading.h"
 #include "grader/check_support.h"
@@ -11,17 +12,48 @@
 namespace rt::grader {
 namespace {
 
-std::string_view diagnose(const Vec3& l, const Vec3& n, double got) {
-    if (!std::isfinite(got)) return "ex05.hint.nan";
-    const double cosine = dot(n, l);
-    if (got < 0.0) return "ex05.hint.missing_max";
-    if (cosine < 0.0 && close(got, -cosine, 1e-9)) {
-        // |n·l| and max(0, -n·l) give the same here; light straight on tells them apart.
-        return diffuse_shader(n, n) > 0.5 ? "ex05.hint.absolute_value" : "ex05.hint.wrong_sign";
+// A mistake is named only when the function's answers at a few probe angles
+// single it out: one wrong answer alone fits several mistakes (0 for light
+// straight on fits a reversed sign as well as min instead of max).
+struct Probe {
+    double cosine, got;
+};
+
+std::vector<Probe> probe() {
+    std::vector<Probe> probes;
+    const Vec3 n{0, 0, 1};
+    for (double c : {1.0, 0.8, 0.5, 0.0, -0.5, -0.8, -1.0}) {
+        const Vec3 l{std::sqrt(1.0 - c * c), 0.0, c};
+        probes.push_back({c, diffuse_shader(l, n)});
     }
-    if (cosine > 0.0 && got == 0.0) return "ex05.hint.wrong_sign";
-    if (cosine > 0.0 && cosine < 1.0 && got == 1.0) return "ex05.hint.all_or_nothing";
-    if (cosine > 0.0 && close(got, std::acos(cosine), 1e-9)) return "ex05.hint.angle";
+    return probes;
+}
+
+// Does the function give f(cosine) at every probe?
+template <class F>
+bool behaves_as(const std::vector<Probe>& probes, F f) {
+    return std::all_of(probes.begin(), probes.end(), [&](const Probe& p) { return close(p.got, f(p.cosine), 1e-9); });
+}
+
+std::string_view diagnose(const Vec3& l, const Vec3& n, double got, double expected) {
+    if (!std::isfinite(got)) return "ex05.hint.nan";
+    if (float_precision(got, expected)) return "common.hint.float";
+    const std::vector<Probe> p = probe();
+    auto sine = [](double c) { return std::sqrt(std::max(0.0, 1.0 - c * c)); };
+    if (behaves_as(p, [](double c) { return c; })) return "ex05.hint.missing_max";
+    if (behaves_as(p, [](double c) { return std::fabs(c); })) return "ex05.hint.absolute_value";
+    // abs(x) for a double x without std:: is C's int abs: it cuts off the fraction.
+    if (behaves_as(p, [](double c) { return std::trunc(std::fabs(c)); }) ||
+        behaves_as(p, [](double c) { return std::max(0.0, std::trunc(c)); }))
+        return "common.hint.int_abs";
+    if (behaves_as(p, [](double c) { return std::max(0.0, -c); })) return "ex05.hint.wrong_sign";
+    if (behaves_as(p, [](double c) { return std::min(0.0, c); })) return "ex05.hint.min_instead_of_max";
+    if (behaves_as(p, sine)) return "ex05.hint.sine";
+    if (behaves_as(p, [](double c) { return c > 0.0 ? 1.0 : 0.0; })) return "ex05.hint.all_or_nothing";
+    if (behaves_as(p, [](double c) { return std::acos(c); })) return "ex05.hint.angle";
+    // No whole pattern: name only what this one answer shows for certain.
+    if (got < 0.0) return "ex05.hint.missing_max";
+    (void)l, (void)n;
     return "ex05.hint.wrong";
 }
 
@@ -29,7 +61,7 @@ void expect_brightness(const Vec3& l, const Vec3& n, double expected, const std:
     const double got = diffuse_shader(l, n);
     if (std::isfinite(got) && std::fabs(got - expected) <= 1e-12) return;
     const std::string prefix = which.empty() ? std::string() : which + ": ";
-    fail_check(diagnose(l, n, got), prefix + tr("ex05.given", {{"l", show_vector(l)}, {"n", show_vector(n)}}) + ": " +
+    fail_check(diagnose(l, n, got, expected), prefix + tr("ex05.given", {{"l", show_vector(l)}, {"n", show_vector(n)}}) + ": " +
                                         expected_got(show_number(expected), show_number(got)));
 }
 

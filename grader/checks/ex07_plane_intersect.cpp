@@ -24,6 +24,7 @@ std::string_view diagnose(const Plane& plane, const Vec3& v, const Vec3& w, doub
     if (got == 0.0) return side(plane, v) == 0.0 ? "ex07.hint.not_positive" : "ex07.hint.zero_for_miss";
     if (std::isinf(got)) return "ex07.hint.missed";
     if (nw == 0.0) return "ex07.hint.parallel";
+    if (float_precision(got, expected)) return "common.hint.float";
     if (expected == inf && (side(plane, v) < 0.0 || nw > 0.0)) return "ex07.hint.wrong_side";
     // A solution that divided n by |n| but left d alone gets this:
     const double length = norm(plane.n);
@@ -92,13 +93,13 @@ TEST_SUITE("ex07") {
     TEST_CASE("ex07.long_normal") {
         // n need not have length 1: (0, 0, 5)·x + 5 = 0 is the plane z = -1 again.
         expect_t(Plane({0, 0, 5}, 5.0), {0, 0, 2}, {0, 0, -1}, 3.0);
-        expect_t(Plane({0, 3, 4}, -10.0), {0, 0, 0}, {0, 0.6, 0.8}, inf);  // from the far side
         expect_t(Plane({0, -3, -4}, 10.0), {0, 0, 0}, {0, 0.6, 0.8}, 2.0);
     }
 
     TEST_CASE("ex07.from_behind") {
         expect_t(floor_plane, {0, 0, -5}, {0, 0, 1}, inf);
         expect_t(floor_plane, {1, 2, -3}, {0.5, 0, 1}, inf);
+        expect_t(Plane({0, 3, 4}, -10.0), {0, 0, 0}, {0, 0.6, 0.8}, inf);  // n of length 5, from the far side
     }
 
     TEST_CASE("ex07.parallel") {

@@ -3,10 +3,11 @@
 // same depth, or black.
 //
 // The scenes here are made of boxes (their intersect is given code), so that
-// these checks need no other exercise than the box normal (8) and the
-// reflected direction (9).
+// these checks need no other exercise than the box normal (8), the
+// reflected direction (9) and, for a lit box, the diffuse light (5).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/scene.h"
@@ -45,14 +46,31 @@ Scene facing_mirrors() {
 
 double brightness_after(int depth) { return 1.0 - std::pow(0.5, depth + 1); }
 
-std::string given(const Vec3& c, int depth, const std::string& scene) {
-    return tr("ex10.given", {{"c", show_vector(c)}, {"n", show_vector(up)}, {"p", show_vector(origin)},
+// A mirror floor seen at p = (2, 1, 0), away from the origin: the reflected
+// ray p + t c' meets a red box, lit by a lamp, at (6, 1, 4). Its colour
+// depends on that point (the angle of the light), so it is right only if the
+// shader is given the hit point p + t c'.
+const Vec3 off_origin{2, 1, 0};
+const Vec3 lamp{0, 1, 10};
+Scene lit_wall_scene() {
+    Scene scene = empty_scene();
+    scene.add(Box({-10, -10, -1}, {10, 10, 0}, {.color = white, .ambient = 0.0, .reflection = 1.0}));
+    scene.add(Box({6, -1, 0.5}, {8, 3, 10}, {.color = red, .ambient = 0.2, .diffuse = 0.8}));
+    scene.add_light(lamp);
+    return scene;
+}
+// The red box's colour at a point x of its face x = 6 (normal (-1, 0, 0)),
+// lit by the lamp (worked out here, not asked of the student's code).
+Vec3 lit_red_at(const Vec3& x) { return (0.2 + 0.8 * std::max(0.0, dot(Vec3{-1, 0, 0}, normalize(lamp - x)))) * red; }
+
+std::string given(const Vec3& c, int depth, const std::string& scene, const Vec3& p = origin) {
+    return tr("ex10.given", {{"c", show_vector(c)}, {"n", show_vector(up)}, {"p", show_vector(p)},
                              {"depth", std::to_string(depth)}, {"scene", scene}});
 }
 
 void fail_colour(std::string_view hint, const Vec3& c, int depth, const std::string& scene, const Vec3& expected,
-                 const Vec3& got) {
-    fail_check(hint, given(c, depth, scene) + ": " + expected_got(show_vector(expected), show_vector(got)));
+                 const Vec3& got, const Vec3& p = origin) {
+    fail_check(hint, given(c, depth, scene, p) + ": " + expected_got(show_vector(expected), show_vector(got)));
 }
 
 }  // namespace
@@ -75,6 +93,24 @@ TEST_SUITE("ex10") {
         else if (close(got, green, 1e-12)) hint = "ex10.hint.used_c";
         else if (got == black) hint = "ex10.hint.lost";
         fail_colour(hint, c, max_recursion_depth, tr("ex10.wall_scene"), red, got);
+    }
+
+    TEST_CASE("ex10.mirror_away_from_origin") {
+        const Scene scene = lit_wall_scene();
+        const Vec3 c = normalize(Vec3{-1, 0, 1});
+        const Vec3 expected = lit_red_at({6, 1, 4});
+        const Vec3 got = reflection_shader(c, up, off_origin, scene, max_recursion_depth);
+        if (close(got, expected, 1e-9)) return;
+        std::string_view hint = "ex10.hint.wrong_colour";
+        // What the shader of the red box (the given code, as this build has
+        // it) shows at t c' without p, the point (4, 0, 4):
+        const Vec3 c_prime = normalize(Vec3{1, 0, 1});
+        const Vec3 from_origin = scene.objects[1].shader(4.0 * Vec3{1, 0, 1}, -c_prime, scene, max_recursion_depth);
+        if (!is_finite(got)) hint = "ex10.hint.nan";
+        else if (close(got, from_origin, 1e-9)) hint = "ex10.hint.start_point";
+        else if (got == black) hint = "ex10.hint.lost";
+        else if (float_precision(got, expected)) hint = "common.hint.float";
+        fail_colour(hint, c, max_recursion_depth, tr("ex10.lit_wall_scene"), expected, got, off_origin);
     }
 
     TEST_CASE("ex10.miss_is_black") {
