@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <vector>
 
 #include "core/scene.h"
 #include "core/shading.h"
@@ -69,8 +71,55 @@ std::string given(const Vec3& c, int depth, const std::string& scene, const Vec3
 }
 
 void fail_colour(std::string_view hint, const Vec3& c, int depth, const std::string& scene, const Vec3& expected,
-                 const Vec3& got, const Vec3& p = origin) {
-    fail_check(hint, given(c, depth, scene, p) + ": " + expected_got(show_vector(expected), show_vector(got)));
+                 const Vec3& got, const Vec3& p = origin, const std::string& also = {}) {
+    fail_check(hint, given(c, depth, scene, p) + ": " + expected_got(show_vector(expected), show_vector(got)) + also);
+}
+
+// A mistake is named only if the student's own code gives exactly its
+// colour, and no other mistake's: the colour of each candidate is asked of
+// the hit object's shader (the given code, whose reflections call the
+// student's reflection_shader again), with that one mistake made at this
+// level, and so at every level by a student who makes it.
+struct Candidate {
+    std::string_view hint;
+    Vec3 colour;
+};
+
+// The hint for `got`: the one candidate whose colour it is; "ex10.hint.several"
+// when more than one give it (the details then list them); else `otherwise`.
+struct Diagnosis {
+    std::string hint;
+    std::string also;  // for several: which mistakes, in words
+};
+
+Diagnosis unique_match(const Vec3& got, std::initializer_list<Candidate> candidates, std::string_view otherwise) {
+    std::vector<std::string_view> fitting;
+    for (const Candidate& k : candidates)
+        if (close(got, k.colour, 1e-12)) fitting.push_back(k.hint);
+    if (fitting.empty()) return {std::string(otherwise), {}};
+    if (fitting.size() == 1) return {std::string(fitting.front()), {}};
+    std::string list;
+    for (std::string_view hint : fitting) list += "\n  - " + tr(std::string(hint) + ".short");
+    return {"ex10.hint.several", "\n" + tr("ex10.several_fit") + list};
+}
+
+// The facing mirrors, seen straight up from the origin: the ray meets the
+// ceiling at (0, 0, 1). Diagnosed at the full depth, where the mistakes
+// differ most (at depth 1 several give the same colour).
+Diagnosis diagnose_recursion(const Scene& scene) {
+    const int depth = max_recursion_depth;
+    const Vec3 got = reflection_shader(up, up, origin, scene, depth);
+    const SceneObject& ceiling = scene.objects[1];
+    const Vec3 hit{0, 0, 1};
+    Diagnosis d = unique_match(got,
+                               {{"ex10.hint.depth_decreased", ceiling.shader(hit, -up, scene, depth - 1)},
+                                {"ex10.hint.sign_of_c_prime", ceiling.shader(hit, up, scene, depth)},
+                                {"ex10.hint.mirror_point", ceiling.shader(origin, -up, scene, depth)}},
+                               "");
+    if (!d.hint.empty()) return d;
+    if (got.x == got.y && got.y == got.z && !close(got, brightness_after(depth) * white, 1e-12))
+        return {"ex10.hint.depth_ignored", {}};
+    return {"ex10.hint.wrong_colour", {}};
 }
 
 }  // namespace
@@ -101,16 +150,20 @@ TEST_SUITE("ex10") {
         const Vec3 expected = lit_red_at({6, 1, 4});
         const Vec3 got = reflection_shader(c, up, off_origin, scene, max_recursion_depth);
         if (close(got, expected, 1e-9)) return;
-        std::string_view hint = "ex10.hint.wrong_colour";
+        Diagnosis d{"ex10.hint.wrong_colour", {}};
         // What the shader of the red box (the given code, as this build has
         // it) shows at t c' without p, the point (4, 0, 4):
         const Vec3 c_prime = normalize(Vec3{1, 0, 1});
-        const Vec3 from_origin = scene.objects[1].shader(4.0 * Vec3{1, 0, 1}, -c_prime, scene, max_recursion_depth);
-        if (!is_finite(got)) hint = "ex10.hint.nan";
-        else if (close(got, from_origin, 1e-9)) hint = "ex10.hint.start_point";
-        else if (got == black) hint = "ex10.hint.lost";
-        else if (float_precision(got, expected)) hint = "common.hint.float";
-        fail_colour(hint, c, max_recursion_depth, tr("ex10.lit_wall_scene"), expected, got, off_origin);
+        const SceneObject& box = scene.objects[1];
+        if (!is_finite(got)) d.hint = "ex10.hint.nan";
+        else if (got == black) d.hint = "ex10.hint.lost";
+        else if (float_precision(got, expected)) d.hint = "common.hint.float";
+        else
+            d = unique_match(got,
+                             {{"ex10.hint.start_point", box.shader(4.0 * Vec3{1, 0, 1}, -c_prime, scene, max_recursion_depth)},
+                              {"ex10.hint.mirror_point", box.shader(off_origin, -c_prime, scene, max_recursion_depth)}},
+                             d.hint);
+        fail_colour(d.hint, c, max_recursion_depth, tr("ex10.lit_wall_scene"), expected, got, off_origin, d.also);
     }
 
     TEST_CASE("ex10.miss_is_black") {
@@ -129,12 +182,11 @@ TEST_SUITE("ex10") {
             const Vec3 expected = brightness_after(depth) * white;
             const Vec3 got = reflection_shader(up, up, origin, scene, depth);
             if (close(got, expected, 1e-12)) continue;
-            std::string_view hint = "ex10.hint.wrong_colour";
-            if (!is_finite(got)) hint = "ex10.hint.nan";
-            else if (got == black) hint = "ex10.hint.lost";
-            else if (close(got, brightness_after(depth - 1) * white, 1e-12)) hint = "ex10.hint.depth_decreased";
-            else if (got.x == got.y && got.y == got.z) hint = "ex10.hint.depth_ignored";
-            fail_colour(hint, up, depth, tr("ex10.mirror_scene"), expected, got);
+            Diagnosis d{"ex10.hint.wrong_colour", {}};
+            if (!is_finite(got)) d.hint = "ex10.hint.nan";
+            else if (got == black) d.hint = "ex10.hint.lost";
+            else d = diagnose_recursion(scene);
+            fail_colour(d.hint, up, depth, tr("ex10.mirror_scene"), expected, got, origin, d.also);
         }
     }
 }
