@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <map>
 
+#include "core/image.h"
 #include "core/scene_registry.h"
 #include "grader/exercises.h"
 #include "grader/grading.h"
@@ -50,6 +52,17 @@ ManifestEntry render_one(const GradingSettings& settings, const std::string& nam
     return {name, grading_width, grading_height, sha256_file(files.temporary), scene_sha256(scene), render.coverage};
 }
 
+bool same_pixels(const std::map<std::string, Image>& old_images, const std::string& scene, const std::string& folder) {
+    const auto found = old_images.find(scene);
+    if (found == old_images.end()) return false;
+    try {
+        const Image now = read_png(reference_path(folder, scene));
+        return now.width == found->second.width && now.height == found->second.height && now.rgb == found->second.rgb;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
 }  // namespace
 
 int regenerate_references(const GradingSettings& settings) {
@@ -65,14 +78,26 @@ int regenerate_references(const GradingSettings& settings) {
         } catch (const ReferenceError&) {
             // no usable manifest yet: every image counts as new
         }
+        // The old pictures, to say afterwards which ones really changed.
+        std::map<std::string, Image> old_images;
+        for (const GradedScene& scene : graded_scenes()) {
+            try {
+                old_images[std::string(scene.name)] = read_png(reference_path(folder, std::string(scene.name)));
+            } catch (const std::exception&) {
+                // missing or unreadable: it counts as changed
+            }
+        }
         for (const GradedScene& scene : graded_scenes())
             manifest.entries.push_back(render_one(settings, std::string(scene.name), pending));
         for (const Pending& p : pending) fs::rename(p.temporary, p.final);
         pending.clear();
         write_manifest(folder, manifest);
         for (const ManifestEntry& e : manifest.entries) {
-            const ManifestEntry* before = old.find(e.scene);
-            const char* key = before == nullptr ? "teacher.new" : before->png_sha256 == e.png_sha256 ? "teacher.same" : "teacher.changed";
+            // "changed" only where the pixels changed: a new encoder may write
+            // other bytes for the same picture.
+            const char* key = old.find(e.scene) == nullptr ? "teacher.new"
+                              : same_pixels(old_images, e.scene, folder) ? "teacher.same"
+                                                                         : "teacher.changed";
             std::printf("%s\n", tr(key, {{"path", reference_path(folder, e.scene)},
                                          {"size", std::to_string(e.width) + " x " + std::to_string(e.height)}})
                                     .c_str());
