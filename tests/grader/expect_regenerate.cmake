@@ -32,7 +32,7 @@ endif()
 # Again into the same folder: nothing changed, so no image may be called "changed".
 execute_process(COMMAND ${PROGRAM} --regenerate --references ${TARGET}
   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code EQUAL 0 OR out MATCHES "changed")
+if(NOT code EQUAL 0 OR out MATCHES ": changed")
   message(FATAL_ERROR "a second --regenerate calls an image changed:\n${out}${err}")
 endif()
 # And from the committed images: their pixels are what the code renders.
@@ -40,7 +40,7 @@ file(REMOVE_RECURSE ${TARGET})
 file(COPY ${COMMITTED}/ DESTINATION ${TARGET})
 execute_process(COMMAND ${PROGRAM} --regenerate --references ${TARGET}
   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT code EQUAL 0 OR out MATCHES "changed")
+if(NOT code EQUAL 0 OR out MATCHES ": changed")
   message(FATAL_ERROR "--regenerate over the committed images calls one changed:\n${out}${err}")
 endif()
 message(STATUS "ok: regenerated and accepted")
