@@ -18,8 +18,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-set(STUDENT_DIR "student" CACHE PATH
-    "Folder with the student's sphere.cpp, plane.cpp, box.cpp, shading.cpp (absolute, or relative to the source folder)")
+# A STRING, not a PATH: CMake would turn an untyped relative -DSTUDENT_DIR=dir
+# into one relative to the folder cmake was started in, a typed
+# -DSTUDENT_DIR:PATH=dir not. As a string both mean the same: relative to
+# this project's folder.
+set(STUDENT_DIR "student" CACHE STRING
+    "Folder with the student's sphere.cpp, plane.cpp, box.cpp, shading.cpp (absolute, or relative to the project folder)")
 option(RT_BUILD_TESTS "Build the test suite" ON)
 option(RT_SANITIZE "Build everything with AddressSanitizer and UBSan (tools/sanitize.sh)" OFF)
 option(RT_FUZZ "Build the libFuzzer targets in fuzz/ (Clang only; tools/fuzz.sh)" OFF)
