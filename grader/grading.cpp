@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -442,6 +443,75 @@ ImageChecks plan_image_checks(const GradingSettings& settings, const std::vector
     return plan;
 }
 
+// ---- slow functions ----------------------------------------------------------------
+
+// Seconds per call of `function` in `worker` (its `time` mode); nullopt if
+// it did not finish (a call that alone takes longer than the limit is +inf).
+std::optional<double> seconds_per_call(const std::string& worker, const std::string& function, const ChildLimits& limits) {
+    WorkerLimits w = worker_limits(limits);
+    w.cpu_seconds = std::min(2.0, limits.timeout_seconds);
+    w.wall_seconds = 3.0 * w.cpu_seconds + 2.0;
+    WorkerProcess timing(worker, {"time", function}, w, false, 256);
+    if (!timing.started()) return std::nullopt;
+    const WorkerEnd end = timing.finish();
+    if (end.kind == WorkerEnd::Kind::cpu_time || end.kind == WorkerEnd::Kind::wall_time) return inf;
+    const std::string& a = timing.answers();
+    if (end.kind != WorkerEnd::Kind::exited || end.exit_code != 0 || a.size() < 4) return std::nullopt;
+    long long calls = 0;
+    double seconds = 0.0;
+    if (std::sscanf(a.c_str() + 4, "%lld %lf", &calls, &seconds) != 2 || calls <= 0 || !(seconds >= 0.0)) return std::nullopt;
+    return seconds / double(calls);
+}
+
+std::string per_call_text(double seconds) {
+    if (seconds == inf) return tr("ui.slow.forever");
+    char text[40];
+    if (seconds >= 1e-3) std::snprintf(text, sizeof text, "%.3g ms", seconds * 1e3);
+    else std::snprintf(text, sizeof text, "%.3g \u00b5s", seconds * 1e6);
+    return text;
+}
+
+struct SlowFunction {
+    int exercise = 0;
+    std::string words;  // "your Sphere::intersect takes 40 µs per call, the teacher's 0.05 µs"
+};
+
+// Of the exercises whose code rendering ran, the one whose function is
+// slowest against the teacher's (or, without the teacher's worker, slowest).
+std::optional<SlowFunction> slowest(const GradingSettings& settings, const std::vector<int>& suspects) {
+    std::optional<SlowFunction> worst;
+    double worst_ratio = 0.0;
+    for (int number : suspects) {
+        const Exercise& e = *find_exercise(number);
+        const std::string function(e.function);
+        const std::optional<double> mine = seconds_per_call(settings.worker, function, settings.limits);
+        if (!mine) continue;
+        std::optional<double> teacher;
+        if (!settings.reference_worker.empty())
+            teacher = seconds_per_call(settings.reference_worker, function, settings.limits);
+        const double ratio = teacher && *teacher > 0.0 ? *mine / *teacher : *mine / 1e-7;
+        if (worst && ratio <= worst_ratio) continue;
+        worst_ratio = ratio;
+        SlowFunction slow{number, tr("ui.slow.mine", {{"function", function}, {"time", per_call_text(*mine)}})};
+        if (teacher) slow.words += tr("ui.slow.teacher", {{"time", per_call_text(*teacher)}});
+        worst = slow;
+    }
+    // Only a function clearly slower than it needs to be is named.
+    if (worst && worst_ratio < 20.0) return std::nullopt;
+    return worst;
+}
+
+// A picture that timed out because of a slow function: that, not "a loop that never ends".
+void slow_message(CheckResult& check, const GradingSettings& settings, const std::string& scene, const SlowFunction& slow,
+                  const std::string& printed) {
+    check.hint = "common.hint.slow";
+    check.message = with_hint(tr("ui.rendering", {{"scene", scene}}) + ": " +
+                                  tr("ui.timed_out", {{"seconds", seconds_text(std::max(1.0, std::ceil(settings.limits.timeout_seconds)))}}) +
+                                  "\n" + slow.words,
+                              check.hint) +
+                    printed;
+}
+
 bool decided(const CheckResult& c) {
     return c.outcome == Outcome::blocked || c.outcome == Outcome::failed || !c.counted;
 }
@@ -470,12 +540,25 @@ void run_scene(const GradingSettings& settings, const References& refs, const st
     const bool own_render_passes = rendered.ok && pictures.comparison.passed && rendered.render.nan_pixels == 0 &&
                                    rendered.render.infinite_pixels == 0;
     const GradedScene& graded = *find_graded_scene(scene);
+    std::optional<SlowFunction> slow;
+    bool slow_checked = false;
     for (auto& [number, check] : checks) {
         if (decided(check)) continue;
         if (own_render_passes || settings.swap_workers.empty()) {
             if (rendered.ok) {
                 judge_image(check, rendered, pictures, entry);
                 check.printed = rendered.printed;
+            } else if (rendered.outcome == Outcome::timed_out) {
+                // Charged to the function that is slow: it times out; the
+                // others wait for it (and are left out of the score meanwhile).
+                if (!slow_checked) slow = slowest(settings, graded.runs), slow_checked = true;
+                if (slow && slow->exercise != number) {
+                    check.outcome = Outcome::blocked, check.blocked_by = {slow->exercise}, check.counted = false;
+                    check.message = tr("ui.slow.waits", {{"number", std::to_string(slow->exercise)}}) + " " + tr("ui.left_out");
+                } else {
+                    check.outcome = rendered.outcome, check.hint = rendered.hint, check.message = rendered.message;
+                    if (slow) slow_message(check, settings, scene, *slow, rendered.printed);
+                }
             } else {
                 check.outcome = rendered.outcome, check.message = rendered.message, check.hint = rendered.hint;
             }
@@ -488,6 +571,8 @@ void run_scene(const GradingSettings& settings, const References& refs, const st
             if (d != number) check.swapped.push_back(d);
         if (!alone.ok) {
             check.outcome = alone.outcome, check.message = alone.message, check.hint = alone.hint;
+            if (alone.outcome == Outcome::timed_out)
+                if (const auto slow_one = slowest(settings, {number})) slow_message(check, settings, scene, *slow_one, alone.printed);
             continue;
         }
         const std::string name = scene + "-" + std::string(e.id);

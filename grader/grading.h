@@ -60,6 +60,7 @@ struct GradingSettings {
     // for everything else. Empty: no swap-in.
     std::map<int, std::string> swap_workers;
     std::string student_folder;  // the files the worker was built from ("" for another worker: --worker)
+    std::string reference_worker;  // the teacher's worker, to compare speeds with ("" if the build has none)
     // The SHA-256 the manifest of the references must have ("" = any): the
     // build's own references are checked against the digest taken when the
     // grader was built, so that nobody can swap them between two runs.

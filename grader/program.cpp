@@ -107,6 +107,9 @@ GradingSettings settings_from(const Options& o, const char* argv0, bool teacher)
     settings.program = own_executable(argv0);
     settings.worker = o.worker.empty() ? default_worker(settings.program, teacher) : o.worker;
     settings.swap_workers = find_swap_workers(settings.worker);
+    const std::string reference = default_worker(settings.program, true);
+    std::error_code missing;
+    if (std::filesystem::is_regular_file(reference, missing)) settings.reference_worker = reference;
     settings.references = o.references.empty() ? RT_GRADER_REFERENCES : o.references;
     if (o.references.empty() && !o.regenerate) settings.expected_manifest = RT_MANIFEST_SHA256;
     if (o.worker.empty()) settings.student_folder = teacher ? RT_REFERENCE_FOLDER : RT_STUDENT_FOLDER;

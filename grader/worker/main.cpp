@@ -3,6 +3,7 @@
 //   grader-worker serve                answers calls of the exercise functions
 //   grader-worker render SCENE         renders a graded scene
 //   grader-worker robustness GROUP SEED   the stress cases of grader --robustness
+//   grader-worker time FUNCTION        how long one call of an exercise function takes
 //
 // The grader (the judge) starts it; it is no use on its own. It talks only
 // over its two channels (channel.h), never through files, and judges
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     const std::string mode = argv[k];
     if (mode == "serve" && argc == k + 1) return rt::grader::worker::serve(channel);
     if (mode == "render" && argc == k + 2) return rt::grader::worker::render(channel, argv[k + 1]);
+    if (mode == "time" && argc == k + 2) return rt::grader::worker::timing(channel, argv[k + 1]);
     if (mode == "robustness" && argc == k + 3)
         return rt::grader::worker::robustness(channel, argv[k + 1], std::strtoull(argv[k + 2], nullptr, 10));
     return usage();

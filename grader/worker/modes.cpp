@@ -1,9 +1,11 @@
 // The worker's one-shot modes: rendering a graded scene, and the stress
 // cases of grader --robustness. Each sends one answer frame and ends.
 #include <exception>
+#include <functional>
 #include <new>
 
 #include "core/scene_registry.h"
+#include "core/shading.h"
 #include "grader/exercises.h"
 #include "grader/protocol.h"
 #include "grader/render_check.h"
@@ -72,6 +74,38 @@ int robustness(Channel& channel, const std::string& group, std::uint64_t seed) {
         records += encode_record({"exception", what.substr(0, 2000)});
     }
     return channel.write_frame(records) ? 0 : 1;
+}
+
+// How long one call of `function` takes: calls on fixed, ordinary inputs
+// until 0.05 s of processor time have passed (at most 200 000). Answers the
+// text "CALLS SECONDS"; 3 for a function it does not know.
+int timing(Channel& channel, const std::string& function) {
+    const Sphere sphere({5, 0, 1}, 1.0);
+    const Plane plane({0, 0, 1}, 1.0);
+    const Box box({0, 0, 0}, {1, 2, 3});
+    Scene scene(Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * pi));
+    scene.add(Box({-10, -10, -1}, {10, 10, 0}, {.ambient = 0.0, .reflection = 1.0}));
+    scene.add(Box({4, -1, 4}, {6, 1, 6}));
+    volatile double sink = 0.0;  // keeps the calls from being optimised away
+    std::function<void(int)> call;
+    if (function == "Sphere::intersect") call = [&](int k) { sink = sink + sphere.intersect({-1, 0, 1}, {1, 0.001 * (k % 64), 0}); };
+    else if (function == "Sphere::get_normal") call = [&](int k) { sink = sink + sphere.get_normal({4, 0.0001 * (k % 64), 1}).x; };
+    else if (function == "Plane::intersect") call = [&](int k) { sink = sink + plane.intersect({0, 0, 2}, {0.01 * (k % 64), 0, -1}); };
+    else if (function == "Box::get_normal") call = [&](int k) { sink = sink + box.get_normal({0.5, 0.01 * (k % 64), 3}).z; };
+    else if (function == "diffuse_shader") call = [&](int k) { sink = sink + diffuse_shader(normalize({0.01 * (k % 64), 0, 1}), {0, 0, 1}); };
+    else if (function == "reflected_direction") call = [&](int k) { sink = sink + reflected_direction(normalize({-1, 0.01 * (k % 64), 1}), {0, 0, 1}).x; };
+    else if (function == "reflection_shader")
+        call = [&](int k) { sink = sink + reflection_shader(normalize({-1, 0.001 * (k % 64), 1}), {0, 0, 1}, {0, 0, 0}, scene, 1).x; };
+    else return 3;
+    const double start = process_cpu_seconds();
+    long long calls = 0;
+    std::string what;
+    const bool done = capture(what, [&] {
+        while (calls < 200000 && process_cpu_seconds() - start < 0.05)
+            for (int k = 0; k < 16; ++k) call(int(calls++));
+    });
+    if (!done) return channel.write_frame("exception " + what.substr(0, 200)) ? 0 : 1;
+    return channel.write_frame(std::to_string(calls) + " " + std::to_string(process_cpu_seconds() - start)) ? 0 : 1;
 }
 
 }  // namespace rt::grader::worker

@@ -17,6 +17,10 @@ int serve(Channel& channel);
 // any student function) and sends one answer (render_answer.h).
 int render(Channel& channel, const std::string& scene);
 
+// Times one exercise function ("Sphere::intersect", ...) on ordinary inputs
+// and sends "CALLS SECONDS" (processor time).
+int timing(Channel& channel, const std::string& function);
+
 // Runs a group of stress cases and sends their records as one text frame.
 int robustness(Channel& channel, const std::string& group, std::uint64_t seed);
 

@@ -182,6 +182,10 @@ grader_fixture(fault endless_loop plane.cpp EXERCISE 7 OUTCOME timed_out ARGS --
   REGEX "Plane::intersect .*TIMED OUT.*stopped after 1 s")
 grader_fixture(fault throws shading.cpp EXERCISE 5 OUTCOME crashed
   REGEX "diffuse_shader .*CRASHED.*diffuse_shader: not finished yet")
+if(UNIX)
+  grader_fixture(fault slow_intersect sphere.cpp EXERCISE 2 OUTCOME timed_out ARGS --timeout 1
+    REGEX "Your Sphere::intersect takes[ \n]+[0-9.]+[ \n]+[^ \n]+[ \n]+per[ \n]+call.[ \n]+The[ \n]+teacher's[ \n]+takes[ \n]+[0-9.]+")
+endif()
 grader_fixture(fault nan_colour shading.cpp EXERCISE 10 HINT common.hint.bad_colour
   REGEX "pixels have a NaN colour")
 grader_fixture(fault infinite_colour shading.cpp EXERCISE 10 HINT common.hint.bad_colour
