@@ -56,7 +56,7 @@ endif()
 
 # ---- the engine ---------------------------------------------------------------
 add_library(rt_core STATIC
-  core/accel.cpp core/bounds.cpp core/bvh.cpp core/camera.cpp core/direction_buffer.cpp core/exposure_table.cpp core/image.cpp core/zlib_stream.cpp core/renderer.cpp
+  core/fast/accel.cpp core/fast/bounds.cpp core/fast/bvh.cpp core/camera.cpp core/fast/direction_buffer.cpp core/fast/exposure_table.cpp core/image.cpp core/fast/zlib_stream.cpp core/renderer.cpp
   core/sampler.cpp core/scene.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})
@@ -72,6 +72,17 @@ list(TRANSFORM RT_EXERCISE_FILES PREPEND ${PROJECT_SOURCE_DIR}/reference/ OUTPUT
 add_library(rt_reference OBJECT ${RT_REFERENCE_SOURCES})
 target_link_libraries(rt_reference PUBLIC rt_core)
 
+# The tutorial's own formulas (reference/tutorial/), as a third definition of
+# the contract: rt_naive with the tutorial's shadow test (the bench),
+# rt_naive_student with the engine's, as a student who solved the exercises
+# with the tutorial's formulas has it (tests/numerics, the grader's lesson).
+list(TRANSFORM RT_EXERCISE_FILES PREPEND ${PROJECT_SOURCE_DIR}/reference/tutorial/ OUTPUT_VARIABLE RT_NAIVE_SOURCES)
+add_library(rt_naive OBJECT ${RT_NAIVE_SOURCES})
+target_link_libraries(rt_naive PUBLIC rt_core)
+target_compile_definitions(rt_naive PRIVATE RT_TUTORIAL_SHADOW_TEST)
+add_library(rt_naive_student OBJECT ${RT_NAIVE_SOURCES})
+target_link_libraries(rt_naive_student PUBLIC rt_core)
+
 cmake_path(ABSOLUTE_PATH STUDENT_DIR BASE_DIRECTORY ${PROJECT_SOURCE_DIR} NORMALIZE OUTPUT_VARIABLE RT_STUDENT_PATH)
 foreach(file IN LISTS RT_EXERCISE_FILES)
   if(NOT EXISTS ${RT_STUDENT_PATH}/${file})
@@ -84,10 +95,9 @@ list(TRANSFORM RT_EXERCISE_FILES PREPEND ${RT_STUDENT_PATH}/ OUTPUT_VARIABLE RT_
 # their one include folder (not the project folder, where reference/ and
 # the grader live), and tools/check_student_includes.cmake refuses a file
 # that includes anything else of the project (e.g. "../reference/sphere.cpp").
-file(GLOB RT_CONTRACT_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.h)
+file(GLOB_RECURSE RT_CONTRACT_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/core ${PROJECT_SOURCE_DIR}/core/*.h)
 foreach(header IN LISTS RT_CONTRACT_HEADERS)
-  get_filename_component(name ${header} NAME)
-  configure_file(${header} ${CMAKE_BINARY_DIR}/contract/core/${name} COPYONLY)
+  configure_file(${PROJECT_SOURCE_DIR}/core/${header} ${CMAKE_BINARY_DIR}/contract/core/${header} COPYONLY)
 endforeach()
 add_library(rt_student OBJECT ${RT_STUDENT_SOURCES})
 target_include_directories(rt_student SYSTEM PRIVATE ${CMAKE_BINARY_DIR}/contract)  # SYSTEM: warnings only for the student's own lines
@@ -125,21 +135,19 @@ add_library(rt_scenes OBJECT ${RT_SCENE_SOURCES})
 target_link_libraries(rt_scenes PUBLIC rt_core)
 
 # ---- command-line helpers shared by the programs ------------------------------
-add_library(rt_cli STATIC tools/args.cpp tools/render_args.cpp tools/terminal.cpp)
+add_library(rt_cli STATIC tools/cli/args.cpp tools/render/render_args.cpp tools/cli/terminal.cpp)
 target_link_libraries(rt_cli PUBLIC rt_core)
 
 # ---- programs -----------------------------------------------------------------
 # rt_add_render(NAME IMPLEMENTATION): the render program for one implementation.
 function(rt_add_render name implementation)
-  add_executable(${name} tools/render.cpp)
+  add_executable(${name} tools/render/render.cpp)
   target_link_libraries(${name} PRIVATE rt_${implementation} rt_scenes rt_cli rt_core)
   target_compile_definitions(${name} PRIVATE RT_IMPLEMENTATION="${implementation}" RT_PROGRAM_NAME="${name}")
 endfunction()
 rt_add_render(render student)
 rt_add_render(render-reference reference)
 
-# The numerical stress suite and its bench (rt_stress, numerics-bench).
-add_subdirectory(bench/numerics)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)

@@ -2,6 +2,9 @@
 # See bench/README.md; bench/run.py runs everything and writes bench/results/.
 find_package(benchmark QUIET)
 
+# The numerical stress bench (numerics-bench, bench/numerics/README.md).
+add_subdirectory(numerics)
+
 # The time-against-error study: renders configurations in one process.
 add_executable(rt-bench-tradeoff tradeoff.cpp)
 target_link_libraries(rt-bench-tradeoff PRIVATE rt_reference rt_scenes rt_cli rt_core)

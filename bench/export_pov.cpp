@@ -16,7 +16,7 @@
 #include <variant>
 
 #include "core/scene_registry.h"
-#include "tools/args.h"
+#include "tools/cli/args.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Measures how far each test fixture's pictures are from the reference
 # images, scene by scene: the numbers behind the grader's image tolerance
-# (grader/image_compare.cpp). Every fixture renders every graded scene,
+# (grader/images/image_compare.cpp). Every fixture renders every graded scene,
 # also those its exercise is not compared on, so that the table shows what
 # a wrong solution does to a picture even where the unit checks catch it.
 #

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/accel.h"
+#include "core/fast/accel.h"
 #include "core/random.h"
 #include "core/scene_registry.h"
 #include "core/tracer.h"

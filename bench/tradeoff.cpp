@@ -27,7 +27,7 @@
 #include "bench/precision_tracer.h"
 #include "core/renderer.h"
 #include "core/scene_registry.h"
-#include "tools/args.h"
+#include "tools/cli/args.h"
 
 namespace {
 

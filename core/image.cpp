@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/zlib_stream.h"
+#include "core/fast/zlib_stream.h"
 
 // stb_image_write is a single-header library: exactly one file of a program
 // compiles its implementation, this one. STBIW_STATIC keeps its functions
@@ -23,7 +23,7 @@
 // stb writes the PNG (rows, filters, chunks, checksums) and leaves the
 // compression to a zlib-style function. Its own one is simple and slow (about
 // 90 ms for a 1920 x 1440 render); zlib, which libpng needs anyway, on all
-// cores (core/zlib_stream.h) takes a fraction of that.
+// cores (core/fast/zlib_stream.h) takes a fraction of that.
 static unsigned char* rt_zlib_compress(unsigned char* data, int size, int* out_size, int quality);
 #define STBIW_ZLIB_COMPRESS rt_zlib_compress
 #if defined(__GNUC__)

@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
-#include "core/accel.h"
-#include "core/exposure_table.h"
+#include "core/fast/accel.h"
+#include "core/fast/exposure_table.h"
 #include "core/sampler.h"
 #include "core/tracer.h"
 

@@ -6,7 +6,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "core/accel.h"
+#include "core/fast/accel.h"
 
 namespace rt {
 

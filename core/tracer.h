@@ -18,7 +18,7 @@ struct Obstacle {
 
 // Asks every object of the scene for its intersect(v, w) and keeps the
 // smallest t. On a tie the object that comes first in the list wins.
-// (During render() a prepared scene, core/accel.h, gives the same answer
+// (During render() a prepared scene, core/fast/accel.h, gives the same answer
 // without asking the objects the ray cannot reach.)
 Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w);
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/image.h"
-#include "tools/render_args.h"
+#include "tools/render/render_args.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::vector<std::string> args(1);

@@ -19,6 +19,9 @@
 find_package(doctest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# The numerical stress cases of grader --robustness (rt_stress).
+add_subdirectory(robustness/stress)
+
 # The digest of the references' manifest when the grader was configured
 # (again after every change of the manifest): the judge refuses references
 # that differ from it, so that they cannot be swapped between two runs.
@@ -28,21 +31,25 @@ file(SHA256 ${CMAKE_CURRENT_SOURCE_DIR}/references/manifest.txt RT_MANIFEST_SHA2
 # What judge and worker both use: the records and frames that cross between
 # them, the checked render, and text made safe for reports.
 add_library(grader_shared OBJECT
-  protocol.cpp render_check.cpp robustness_records.cpp utf8.cpp
+  children/protocol.cpp images/render_check.cpp robustness/robustness_records.cpp report/utf8.cpp
   worker/wire.cpp worker/render_answer.cpp)
 target_link_libraries(grader_shared PUBLIC rt_stress rt_core)
 
+# The grading run as a pipeline: plan (options, exercises) -> run
+# (children/, worker/) -> judge (checks/, images/, grading, scoring) ->
+# report (report/, messages/); robustness/ is the lesson beside it.
 add_library(grader_core OBJECT
-  catalogue.cpp messages.cpp exercises.cpp sha256.cpp
-  check_support.cpp
+  options.cpp program.cpp exercises.cpp grading.cpp scoring.cpp teacher.cpp doctest_main.cpp
+  children/child.cpp children/child_support.cpp children/process.cpp
+  worker/link.cpp worker/worker_process_posix.cpp worker/worker_process_windows.cpp
+  checks/check_support.cpp
   checks/ex02_sphere_intersect.cpp checks/ex04_sphere_normal.cpp checks/ex05_diffuse_shader.cpp
   checks/ex07_plane_intersect.cpp checks/ex08_box_normal.cpp checks/ex09_reflected_direction.cpp
   checks/ex10_reflection_shader.cpp
-  child.cpp child_support.cpp doctest_main.cpp process.cpp
-  worker/link.cpp worker/worker_process_posix.cpp worker/worker_process_windows.cpp
-  robustness.cpp lesson.cpp
-  grading.cpp image_compare.cpp references.cpp report.cpp report_files.cpp
-  options.cpp program.cpp scoring.cpp teacher.cpp)
+  images/image_compare.cpp images/references.cpp images/sha256.cpp
+  messages/catalogue.cpp messages/messages.cpp
+  report/report.cpp report/report_files.cpp
+  robustness/robustness.cpp robustness/lesson.cpp)
 # rt_stress: the numerical stress cases of grader --robustness (the judge
 # only reads their names and verdicts; the cases run in a worker).
 target_link_libraries(grader_core PUBLIC grader_shared rt_stress rt_core rt_cli doctest::doctest nlohmann_json::nlohmann_json)

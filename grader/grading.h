@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "grader/exercises.h"
-#include "grader/process.h"
-#include "grader/render_check.h"
+#include "grader/children/process.h"
+#include "grader/images/render_check.h"
 #include "grader/worker/link.h"
 
 namespace rt::grader {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "grader/messages.h"
+#include "grader/messages/messages.h"
 
 namespace rt::grader {
 

@@ -7,19 +7,19 @@
 #include <random>
 #include <string>
 
-#include "grader/check_support.h"
-#include "grader/child.h"
-#include "grader/child_support.h"
+#include "grader/checks/check_support.h"
+#include "grader/children/child.h"
+#include "grader/children/child_support.h"
 #include "grader/exercises.h"
 #include "grader/grading.h"
-#include "grader/messages.h"
+#include "grader/messages/messages.h"
 #include "grader/options.h"
-#include "grader/process.h"
-#include "grader/references.h"
-#include "grader/report.h"
-#include "grader/robustness.h"
+#include "grader/children/process.h"
+#include "grader/images/references.h"
+#include "grader/report/report.h"
+#include "grader/robustness/robustness.h"
 #include "grader/worker/worker_process.h"
-#include "tools/terminal.h"
+#include "tools/cli/terminal.h"
 
 #ifndef RT_GRADER_REFERENCES
 #define RT_GRADER_REFERENCES "grader/references"

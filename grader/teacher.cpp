@@ -11,11 +11,11 @@
 #include "core/scene_registry.h"
 #include "grader/exercises.h"
 #include "grader/grading.h"
-#include "grader/messages.h"
+#include "grader/messages/messages.h"
 #include "grader/program.h"
-#include "grader/references.h"
-#include "grader/render_check.h"
-#include "grader/sha256.h"
+#include "grader/images/references.h"
+#include "grader/images/render_check.h"
+#include "grader/images/sha256.h"
 
 namespace fs = std::filesystem;
 

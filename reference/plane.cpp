@@ -1,7 +1,7 @@
 // Reference solution of exercise 7: the plane, exact at every scale.
 #include <cmath>
 
-#include "core/exact_arithmetic.h"
+#include "core/robust/exact_arithmetic.h"
 #include "core/plane.h"
 
 namespace rt {

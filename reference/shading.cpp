@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/shading.h"
-#include "core/surface.h"
+#include "core/robust/surface.h"
 #include "core/tracer.h"
 
 namespace rt {
@@ -31,7 +31,7 @@ Vec3 reflection_shader(const Vec3& c, const Vec3& n, const Vec3& p, const Scene&
 //
 // The reference version first puts the rounded hit point back onto the
 // surface, and starts the mirror ray a proven distance outside it (see
-// core/surface.h): the shadow and mirror rays then never meet the surface they
+// core/robust/surface.h): the shadow and mirror rays then never meet the surface they
 // start on, at any scale. The student's version uses p as it comes, like the
 // tutorial; at ordinary scales both give the same image.
 Vec3 SceneObject::shader(const Vec3& p_in, const Vec3& c_in, const Scene& scene, int depth) const {

@@ -2,7 +2,7 @@
 // at every scale (see exercises' sheet 3 for the plain version).
 #include <cmath>
 
-#include "core/exact_arithmetic.h"
+#include "core/robust/exact_arithmetic.h"
 #include "core/sphere.h"
 
 namespace rt {

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "bench/numerics/stress.h"
+#include "grader/robustness/stress/stress.h"
 #include "core/renderer.h"
 #include "core/scene_registry.h"
-#include "tools/args.h"
+#include "tools/cli/args.h"
 
 namespace {
 

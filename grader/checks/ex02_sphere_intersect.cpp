@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "core/sphere.h"
-#include "grader/check_support.h"
+#include "grader/checks/check_support.h"
 
 namespace rt::grader {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/sphere.h"
-#include "grader/check_support.h"
+#include "grader/checks/check_support.h"
 
 namespace rt::grader {
 namespace {

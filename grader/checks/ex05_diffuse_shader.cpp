@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/shading.h"
-#include "grader/check_support.h"
+#include "grader/checks/check_support.h"
 
 namespace rt::grader {
 namespace {

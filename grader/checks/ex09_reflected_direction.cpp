@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/shading.h"
-#include "grader/check_support.h"
+#include "grader/checks/check_support.h"
 
 namespace rt::grader {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "core/scene.h"
 #include "core/shading.h"
-#include "grader/check_support.h"
+#include "grader/checks/check_support.h"
 
 namespace rt::grader {
 namespace {

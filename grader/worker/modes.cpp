@@ -7,9 +7,9 @@
 #include "core/scene_registry.h"
 #include "core/shading.h"
 #include "grader/exercises.h"
-#include "grader/protocol.h"
-#include "grader/render_check.h"
-#include "grader/robustness_records.h"
+#include "grader/children/protocol.h"
+#include "grader/images/render_check.h"
+#include "grader/robustness/robustness_records.h"
 #include "grader/worker/render_answer.h"
 #include "grader/worker/serve.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "grader/render_check.h"
+#include "grader/images/render_check.h"
 
 namespace rt::grader::wire {
 

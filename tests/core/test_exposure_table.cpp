@@ -4,7 +4,7 @@
 #include <limits>
 #include <random>
 
-#include "core/exposure_table.h"
+#include "core/fast/exposure_table.h"
 #include "core/renderer.h"
 
 namespace {

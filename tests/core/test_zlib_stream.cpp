@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "core/zlib_stream.h"
+#include "core/fast/zlib_stream.h"
 
 namespace {
 

@@ -1,5 +1,5 @@
 # The numerical stress tests (label numerics): the stress suite of
-# bench/numerics (rt_stress) on few trials, so that it runs in seconds, and
+# grader/robustness/stress (rt_stress) on few trials, so that it runs in seconds, and
 # the scale-invariance renders of the six scenes at 160 x 120.
 add_executable(rt_numerics_tests
   ${PROJECT_SOURCE_DIR}/tests/test_main.cpp
@@ -18,7 +18,3 @@ doctest_discover_tests(rt_naive_student_tests
   PROPERTIES LABELS numerics
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-# The bench program itself, on a few trials (it must not rot between runs).
-add_test(NAME "numerics: bench runs (200 trials, no renders)"
-         COMMAND numerics-bench --trials 200 --no-renders --out ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties("numerics: bench runs (200 trials, no renders)" PROPERTIES LABELS numerics)

@@ -1,4 +1,4 @@
-// The templates of bench/numerics/robust_kernels.h (used for float and long
+// The templates of grader/robustness/stress/robust_kernels.h (used for float and long
 // double in the bench) compute exactly what reference/ computes, bit for
 // bit, and the reference objects get the special inputs right.
 #include <doctest/doctest.h>
@@ -10,10 +10,10 @@
 #include <limits>
 #include <vector>
 
-#include "bench/numerics/random.h"
-#include "bench/numerics/robust_kernels.h"
+#include "grader/robustness/stress/random.h"
+#include "grader/robustness/stress/robust_kernels.h"
 #include "core/scene.h"
-#include "core/surface.h"
+#include "core/robust/surface.h"
 #include "core/tracer.h"
 
 using rt::Vec3;

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "bench/numerics/stress.h"
+#include "grader/robustness/stress/stress.h"
 
 namespace {
 

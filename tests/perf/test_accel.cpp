@@ -1,11 +1,11 @@
-// The prepared scene (core/accel.h) answers every question exactly as the
+// The prepared scene (core/fast/accel.h) answers every question exactly as the
 // plain scan over the object list does: the same object, the same t, ties
 // to the object listed first. Random tests print their seed on failure.
 #include <doctest/doctest.h>
 
 #include <vector>
 
-#include "core/accel.h"
+#include "core/fast/accel.h"
 #include "core/random.h"
 #include "core/tracer.h"
 #include "tests/perf/plain_tracer.h"

@@ -388,7 +388,7 @@ class Checker:
                 if k >= len(args):
                     self.error(where, f"'{line}': {a} needs a value")
             elif a.startswith("-"):
-                self.error(where, f"'{line}': unknown option '{a}' (see tools/render.cpp)")
+                self.error(where, f"'{line}': unknown option '{a}' (see tools/render/render.cpp)")
             elif a == "SCENE" or a in exempt:
                 scene_given = True
             elif a not in self.scenes:

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "grader/image_compare.h"
+#include "grader/images/image_compare.h"
 
 using namespace rt::grader;
 

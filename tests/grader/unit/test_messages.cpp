@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include "grader/child.h"
+#include "grader/children/child.h"
 #include "grader/exercises.h"
-#include "grader/messages.h"
+#include "grader/messages/messages.h"
 
 using namespace rt::grader;
 

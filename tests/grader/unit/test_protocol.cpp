@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "grader/protocol.h"
+#include "grader/children/protocol.h"
 
 using namespace rt::grader;
 

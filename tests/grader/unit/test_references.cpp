@@ -7,7 +7,7 @@
 
 #include "core/scene_registry.h"
 #include "grader/exercises.h"
-#include "grader/references.h"
+#include "grader/images/references.h"
 
 using namespace rt::grader;
 namespace fs = std::filesystem;

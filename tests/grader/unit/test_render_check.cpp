@@ -5,7 +5,7 @@
 #include "core/renderer.h"
 #include "core/scene_registry.h"
 #include "grader/exercises.h"
-#include "grader/render_check.h"
+#include "grader/images/render_check.h"
 
 using namespace rt::grader;
 

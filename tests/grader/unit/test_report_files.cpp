@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "grader/exercises.h"
-#include "grader/protocol.h"
-#include "grader/report.h"
+#include "grader/children/protocol.h"
+#include "grader/report/report.h"
 #include "grader/scoring.h"
-#include "grader/utf8.h"
+#include "grader/report/utf8.h"
 
 using namespace rt::grader;
 using nlohmann::json;

@@ -10,10 +10,10 @@
 #include <regex>
 
 #include "grader/exercises.h"
-#include "grader/messages.h"
-#include "grader/protocol.h"
-#include "grader/report.h"
-#include "grader/robustness.h"
+#include "grader/messages/messages.h"
+#include "grader/children/protocol.h"
+#include "grader/report/report.h"
+#include "grader/robustness/robustness.h"
 
 using namespace rt::grader;
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "grader/sha256.h"
+#include "grader/images/sha256.h"
 
 using rt::grader::sha256_hex;
 

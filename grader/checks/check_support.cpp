@@ -1,0 +1,117 @@
+#include "grader/checks/check_support.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <sstream>
+
+namespace rt::grader {
+
+namespace {
+std::uint64_t seed_in_force = 1;
+std::optional<RecordedFailure> last_failure;
+}  // namespace
+
+std::uint64_t check_seed() { return seed_in_force; }
+void set_check_seed(std::uint64_t seed) { seed_in_force = seed; }
+
+Random::Random(std::string_view check_name) : state_(check_seed() * 0x9e3779b97f4a7c15ULL) {
+    for (char c : check_name) state_ = (state_ ^ std::uint8_t(c)) * 0x100000001b3ULL;  // FNV-1a step
+}
+
+std::uint64_t Random::next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+double Random::uniform(double low, double high) {
+    const double unit = double(next() >> 11) * 0x1.0p-53;  // 53 random bits in [0, 1)
+    return low + (high - low) * unit;
+}
+
+double Random::log_uniform(double low, double high) {
+    return std::exp(uniform(std::log(low), std::log(high)));
+}
+
+Vec3 Random::unit_vector() {
+    for (;;) {  // rejection sampling: a point in the unit ball, projected onto the sphere
+        const Vec3 p = in_cube(1.0);
+        const double length = norm(p);
+        if (length > 1e-3 && length <= 1.0) return p / length;
+    }
+}
+
+Vec3 Random::in_cube(double half_side) {
+    const double x = uniform(-half_side, half_side);
+    const double y = uniform(-half_side, half_side);
+    const double z = uniform(-half_side, half_side);
+    return {x, y, z};
+}
+
+std::string show_number(double x) {
+    if (std::isnan(x)) return "nan";
+    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    if (x == 0.0) return "0";  // also -0: the sign of zero means nothing to a student
+    char text[40];
+    std::snprintf(text, sizeof text, "%.10g", x);
+    return text;
+}
+
+std::string show_vector(const Vec3& a) {
+    std::string text = "(";
+    text.append(show_number(a.x)).append(", ").append(show_number(a.y)).append(", ").append(show_number(a.z));
+    return text.append(")");
+}
+
+std::string show_t(double t) {
+    if (t == inf) return tr("common.no_hit");
+    return "t = " + show_number(t);
+}
+
+std::string expected_got(const std::string& expected, const std::string& got) {
+    return tr("common.expected_got", {{"expected", expected}, {"got", got}});
+}
+
+std::string random_case(int index, int count) {
+    return tr("common.random_case",
+              {{"index", std::to_string(index + 1)}, {"count", std::to_string(count)}, {"seed", std::to_string(check_seed())}});
+}
+
+bool float_precision(double got, double expected, double tolerance) {
+    if (!std::isfinite(got) || !std::isfinite(expected) || close(got, expected, tolerance)) return false;
+    return std::fabs(got - expected) <= 2e-6 * std::max(1.0, std::fabs(expected));
+}
+
+bool float_precision(const Vec3& got, const Vec3& expected, double tolerance) {
+    if (close(got, expected, tolerance)) return false;
+    auto within = [&](double g, double e) { return close(g, e, tolerance) || float_precision(g, e, tolerance); };
+    return within(got.x, expected.x) && within(got.y, expected.y) && within(got.z, expected.z);
+}
+
+bool close(double got, double expected, double tolerance) {
+    if (std::isinf(expected) || std::isinf(got)) return got == expected;
+    return std::fabs(got - expected) <= tolerance * std::max(1.0, std::fabs(expected));
+}
+
+bool close(const Vec3& got, const Vec3& expected, double tolerance) {
+    return close(got.x, expected.x, tolerance) && close(got.y, expected.y, tolerance) &&
+           close(got.z, expected.z, tolerance);
+}
+
+void fail_check(std::string_view hint, const std::string& details) {
+    last_failure = RecordedFailure{std::string(hint), details};
+    FAIL(details);     // throws: doctest ends the check here
+    std::abort();      // not reached (FAIL outside a running check would be a bug)
+}
+
+std::optional<RecordedFailure> take_failure() {
+    std::optional<RecordedFailure> failure;
+    failure.swap(last_failure);
+    return failure;
+}
+
+}  // namespace rt::grader

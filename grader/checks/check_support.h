@@ -1,0 +1,69 @@
+// What the checks of grader/checks/ share: reproducible random numbers,
+// numbers and vectors written for people, and the way a check fails with a
+// hint from the message catalogue.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/vec3.h"
+#include "grader/messages/messages.h"
+
+namespace rt::grader {
+
+// ---- random numbers -----------------------------------------------------------
+// The seed of the random checks (--seed; default 1). Every random check
+// mixes it with its own name, so that each check sees other numbers.
+std::uint64_t check_seed();
+void set_check_seed(std::uint64_t seed);
+
+// A small generator (SplitMix64) with our own conversion to doubles: the
+// standard library's distributions differ between GCC, Clang and MSVC, ours
+// give the same cases everywhere.
+class Random {
+public:
+    explicit Random(std::string_view check_name);  // seeded from check_seed() and the name
+    std::uint64_t next();
+    double uniform(double low, double high);        // in [low, high)
+    double log_uniform(double low, double high);    // spread evenly over the orders of magnitude
+    Vec3 unit_vector();                             // uniform on the unit sphere
+    Vec3 in_cube(double half_side);                 // uniform in [-h, h]^3
+
+private:
+    std::uint64_t state_;
+};
+
+// ---- writing values ---------------------------------------------------------------
+std::string show_number(double x);  // "5", "2.5", "-3.25e-07", "inf", "nan"
+std::string show_vector(const Vec3& a);
+std::string show_t(double t);       // "t = 5", or "rt::inf (no hit)"
+// "expected X, got Y" in the current language.
+std::string expected_got(const std::string& expected, const std::string& got);
+// "random case 17 of 300, seed 1": lets a student run the same case again.
+std::string random_case(int index, int count);
+
+// ---- comparing --------------------------------------------------------------------
+// |got - expected| <= tolerance * max(1, |expected|), and inf only equals inf.
+bool close(double got, double expected, double tolerance = 1e-9);
+bool close(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
+
+// Not close, but within what a calculation in float (7 digits) gets: the
+// student computes in float somewhere (common.hint.float says so).
+bool float_precision(double got, double expected, double tolerance = 1e-9);
+bool float_precision(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
+
+// ---- failing ------------------------------------------------------------------------
+// Ends the running check: `hint` is a catalogue key ("ex02.hint.far_root"),
+// `details` says (in the current language) what was given, expected and got.
+[[noreturn]] void fail_check(std::string_view hint, const std::string& details);
+
+struct RecordedFailure {
+    std::string hint;
+    std::string details;
+};
+// The failure fail_check recorded in the running check, if any (and forgets it).
+std::optional<RecordedFailure> take_failure();
+
+}  // namespace rt::grader
