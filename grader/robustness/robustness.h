@@ -1,4 +1,4 @@
-// `grader --robustness`: the numerical stress cases (bench/numerics,
+// `grader --robustness`: the numerical stress cases (grader/robustness/stress,
 // library rt_stress) run on the student's code, and a lesson about where and
 // why their formulas lose digits. A lesson, not a check: it never changes
 // the grade (the exit status says only whether the code crashed or hung).

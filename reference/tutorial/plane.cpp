@@ -1,6 +1,7 @@
 // The tutorial's plane, as its formula reads: s = -(d + n·v) / (n·w).
-// Built only into the naive bench programs (bench/numerics), never into
-// render or the grader.
+// A third definition of the contract (rt_naive, rt_naive_student): for the
+// numerical bench (bench/numerics), tests/numerics and the grader's self-test
+// of its robustness lesson; never into render or a student's grader.
 #include "core/plane.h"
 
 namespace rt {

@@ -1,8 +1,9 @@
 // The tutorial's shaders, and (RT_TUTORIAL_SHADOW_TEST) its shadow test with the
 // absolute t + 1e-10 > 1; without it, what a student's solution of the
 // exercises does with the engine's shadow test.
-// Built only into the naive bench programs (bench/numerics), never into
-// render or the grader.
+// A third definition of the contract (rt_naive, rt_naive_student): for the
+// numerical bench (bench/numerics), tests/numerics and the grader's self-test
+// of its robustness lesson; never into render or a student's grader.
 #include <algorithm>
 
 #include "core/shading.h"

@@ -1,7 +1,8 @@
 // The tutorial's sphere, exactly as its formulas read (b² - 4ac): the naive
 // implementation the numerical stress bench compares the reference with.
-// Built only into the naive bench programs (bench/numerics), never into
-// render or the grader.
+// A third definition of the contract (rt_naive, rt_naive_student): for the
+// numerical bench (bench/numerics), tests/numerics and the grader's self-test
+// of its robustness lesson; never into render or a student's grader.
 #include <cmath>
 
 #include "core/sphere.h"

@@ -1,5 +1,5 @@
 // A student who solves the exercises with the tutorial's own formulas
-// (bench/numerics/naive/, the engine's shadow test) still gets exactly the
+// (reference/tutorial/, the engine's shadow test) still gets exactly the
 // tutorial program's images: the robust engine takes nothing away from the
 // ordinary case. (Built against rt_naive_student instead of reference/.)
 #include <doctest/doctest.h>

@@ -1,4 +1,4 @@
-// The stress suite of bench/numerics on few trials (seconds): the reference
+// The stress suite of grader/robustness/stress on few trials (seconds): the reference
 // passes every case, and the tutorial's formulas fail where the issue says
 // they fail (so the cases can fail at all). The bench runs 1e6 trials each.
 #include <doctest/doctest.h>

@@ -48,7 +48,7 @@ struct Kernels {
 // linked into this program (the reference's, or the student's in the grader).
 Kernels linked_kernels(const std::string& name);
 // The tutorial's formulas and the reference's robust ones, in float (digits
-// 24), double (53) or long double (64) (bench/numerics/*_kernels.h).
+// 24), double (53) or long double (64) (grader/robustness/stress/*_kernels.h).
 Kernels naive_kernels(int digits = 53);
 Kernels robust_kernels(int digits = 53);
 
