@@ -55,9 +55,13 @@ if(NOT STB_INCLUDE_DIR)
 endif()
 
 # ---- the engine ---------------------------------------------------------------
+# core/ the course's engine and the contract; core/fast/ the speed-ups that
+# change no pixel; core/robust/ the numerics reference/ relies on.
 add_library(rt_core STATIC
-  core/fast/accel.cpp core/fast/bounds.cpp core/fast/bvh.cpp core/camera.cpp core/fast/direction_buffer.cpp core/fast/exposure_table.cpp core/image.cpp core/fast/zlib_stream.cpp core/renderer.cpp
-  core/sampler.cpp core/scene.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp)
+  core/camera.cpp core/image.cpp core/parallel.cpp core/renderer.cpp core/sampler.cpp core/scene.cpp
+  core/scene_registry.cpp core/shapes.cpp core/tracer.cpp
+  core/fast/accel.cpp core/fast/bounds.cpp core/fast/bvh.cpp core/fast/direction_buffer.cpp
+  core/fast/exposure_table.cpp core/fast/zlib_stream.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(rt_core PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(rt_core PRIVATE PNG::PNG ZLIB::ZLIB)

@@ -3,17 +3,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <system_error>
-#include <thread>
 #include <vector>
 
 #include "core/fast/accel.h"
 #include "core/fast/exposure_table.h"
+#include "core/parallel.h"
 #include "core/sampler.h"
 #include "core/tracer.h"
 
@@ -135,9 +133,6 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     Image image(camera.pixels_x(), camera.pixels_y());
     const int tiles = ((image.width + tile_width - 1) / tile_width) * ((image.height + tile_height - 1) / tile_height);
 
-    int threads = options.threads > 0 ? options.threads : int(std::thread::hardware_concurrency());
-    threads = std::clamp(threads, 1, tiles);
-
     // Built once, before the threads start; read by all of them.
     const std::unique_ptr<const Accel> accel = options.accelerate ? std::make_unique<const Accel>(scene) : nullptr;
     const TileRenderer renderer(scene, options, image);
@@ -145,41 +140,15 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
 
     // Every pixel is computed on its own, so handing out tiles in any order
     // to any number of threads gives the same image.
-    std::atomic<int> next_tile{0};
     std::atomic<long long> pixels_done{0};
     std::atomic<long long> nan_pixels{0};
-    std::exception_ptr failure;  // the first exception a thread met, if any
-    std::mutex failure_mutex;
-    auto work = [&](bool reports_progress) {
+    parallel_for(tiles, options.threads, [&](int k, int thread) {
         const UseAccel use(scene, accel.get());
-        long long nans = 0;
-        try {
-            for (int k = next_tile++; k < tiles; k = next_tile++) {
-                const Tile tile = tile_number(k, image);
-                nans += renderer.render(tile);
-                const long long done = pixels_done += (long long)tile.rows * tile.columns;
-                if (reports_progress && options.progress) options.progress(int(done * image.height / pixels), image.height);
-            }
-        } catch (...) {
-            // Stop the other threads too, and hand the exception to the caller.
-            next_tile = tiles;
-            const std::lock_guard<std::mutex> lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
-        }
-        nan_pixels += nans;
-    };
-
-    // If the system refuses to start another thread (a process limit, little
-    // memory), the threads started so far render all the tiles.
-    std::vector<std::thread> helpers;
-    helpers.reserve(std::size_t(threads));
-    try {
-        for (int k = 1; k < threads; ++k) helpers.emplace_back(work, false);
-    } catch (const std::system_error&) {
-    }
-    work(true);
-    for (std::thread& helper : helpers) helper.join();
-    if (failure) std::rethrow_exception(failure);
+        const Tile tile = tile_number(k, image);
+        nan_pixels += renderer.render(tile);
+        const long long done = pixels_done += (long long)tile.rows * tile.columns;
+        if (thread == 0 && options.progress) options.progress(int(done * image.height / pixels), image.height);
+    });
     if (options.progress) options.progress(image.height, image.height);
 
     if (stats) stats->nan_pixels = nan_pixels;

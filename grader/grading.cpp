@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/parallel.h"
 #include "core/scene_registry.h"
 #include "grader/children/child.h"
 #include "grader/children/child_support.h"
@@ -350,25 +351,8 @@ void block_units(ExerciseResult& result, const std::map<int, ExerciseResult>& un
 // Runs the tasks on a few threads (each task mostly waits for its child
 // process); the first exception is passed on.
 void run_parallel(const std::vector<std::function<void()>>& tasks) {
-    const int workers = std::clamp(int(std::thread::hardware_concurrency()), 2, 8);
-    std::atomic<std::size_t> next{0};
-    std::mutex mutex;
-    std::exception_ptr failure;
-    auto work = [&] {
-        for (std::size_t k = next++; k < tasks.size(); k = next++) {
-            try {
-                tasks[k]();
-            } catch (...) {
-                const std::lock_guard<std::mutex> lock(mutex);
-                if (!failure) failure = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> threads;
-    for (int k = 1; k < workers; ++k) threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads) t.join();
-    if (failure) std::rethrow_exception(failure);
+    parallel_for(int(tasks.size()), std::clamp(int(std::thread::hardware_concurrency()), 2, 8),
+                 [&](int k, int) { tasks[std::size_t(k)](); });
 }
 
 std::map<int, ExerciseResult> run_unit_checks(const GradingSettings& settings, const WorkFolder& work,

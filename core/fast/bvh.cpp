@@ -1,8 +1,9 @@
 #include "core/fast/bvh.h"
 
+#include "core/parallel.h"
+
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <thread>
 
@@ -189,9 +190,10 @@ public:
             std::vector<BvhNode> first_nodes;
             first_nodes.reserve(middle - begin);
             Builder first(refs_, first_nodes, parallel_depth_);
-            auto task = std::async(std::launch::async, [&] { return first.build(begin, left, depth + 1); });
-            b = build(middle, right, depth + 1);
-            a = task.get();
+            parallel_for(2, 2, [&](int half, int) {
+                if (half == 0) a = first.build(begin, left, depth + 1);
+                else b = build(middle, right, depth + 1);
+            });
             const auto offset = std::uint32_t(nodes_.size());
             for (BvhNode& node : first_nodes)
                 for (int c = 0; c < 2; ++c)

@@ -1,14 +1,14 @@
 #include "core/fast/zlib_stream.h"
 
+#include "core/parallel.h"
+
 #include <zlib.h>
 
 #include <algorithm>
 #include <cstring>
-#include <exception>
 #include <memory>
 #include <new>
 #include <system_error>
-#include <thread>
 
 #include "core/error.h"
 
@@ -54,8 +54,7 @@ std::vector<unsigned char> deflate_piece(const unsigned char* data, std::size_t 
 
 std::vector<unsigned char> zlib_compress(const unsigned char* data, std::size_t size, int threads) {
     if (size > 0x40000000u) throw ImageError("zlib_compress: more than 1 GiB of data");
-    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-    const std::size_t pieces = std::clamp<std::size_t>(size / min_piece, 1, std::size_t(threads));
+    const std::size_t pieces = std::clamp<std::size_t>(size / min_piece, 1, std::size_t(thread_count(1 << 20, threads)));
     const std::size_t piece_size = (size + pieces - 1) / pieces;
 
     // Piece k: data[begin(k) .. begin(k) + length(k)).
@@ -64,29 +63,10 @@ std::vector<unsigned char> zlib_compress(const unsigned char* data, std::size_t 
 
     std::vector<std::vector<unsigned char>> compressed(pieces);
     std::vector<uLong> checksums(pieces);
-    std::vector<std::exception_ptr> failures(pieces);
-    auto work = [&](std::size_t k) {
-        try {
-            compressed[k] = deflate_piece(data + begin(k), length(k), k + 1 == pieces);
-            checksums[k] = adler32(adler32(0, nullptr, 0), data + begin(k), uInt(length(k)));
-        } catch (...) {
-            failures[k] = std::current_exception();
-        }
-    };
-    // Piece k > 0 on a thread of its own. Where a thread cannot be started
-    // (a process limit, little memory), this thread compresses the piece.
-    std::vector<std::thread> helpers;
-    helpers.reserve(pieces);
-    std::size_t started = 1;
-    try {
-        for (; started < pieces; ++started) helpers.emplace_back(work, started);
-    } catch (const std::system_error&) {
-    }
-    work(0);
-    for (std::size_t k = started; k < pieces; ++k) work(k);
-    for (std::thread& helper : helpers) helper.join();
-    for (const std::exception_ptr& failure : failures)
-        if (failure) std::rethrow_exception(failure);
+    parallel_for(int(pieces), threads, [&](int k, int) {
+        compressed[std::size_t(k)] = deflate_piece(data + begin(std::size_t(k)), length(std::size_t(k)), std::size_t(k) + 1 == pieces);
+        checksums[std::size_t(k)] = adler32(adler32(0, nullptr, 0), data + begin(std::size_t(k)), uInt(length(std::size_t(k))));
+    });
 
     // The stream: a two-byte header (deflate, 32 KiB window, fastest level),
     // the pieces, and the Adler-32 checksum of all the data, high byte first.

@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <vector>
 
+#include "core/parallel.h"
 #include "core/renderer.h"
 #include "core/shading.h"
 #include "core/tracer.h"
@@ -71,29 +69,10 @@ void merge(CheckedRender& total, const RowStats& part) {
 CheckedRender render_checked(const Scene& scene, int threads) {
     CheckedRender result;
     result.image = Image(scene.camera.pixels_x(), scene.camera.pixels_y());
-    if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
-    threads = std::min(threads, result.image.height);
-
-    std::atomic<int> next_row{0};
-    std::mutex mutex;  // guards result's counts and `failure`
-    std::exception_ptr failure;
-    auto work = [&] {
-        RowStats stats;
-        try {
-            for (int i = next_row++; i < result.image.height; i = next_row++) render_row(scene, i, result.image, stats);
-        } catch (...) {
-            next_row = result.image.height;  // the others stop too
-            const std::lock_guard<std::mutex> lock(mutex);
-            if (!failure) failure = std::current_exception();
-        }
-        const std::lock_guard<std::mutex> lock(mutex);
-        merge(result, stats);
-    };
-    std::vector<std::thread> helpers;
-    for (int k = 1; k < threads; ++k) helpers.emplace_back(work);
-    work();
-    for (std::thread& helper : helpers) helper.join();
-    if (failure) std::rethrow_exception(failure);
+    const int rows = result.image.height;
+    std::vector<RowStats> stats(std::size_t(thread_count(rows, threads)));  // one per thread
+    parallel_for(rows, threads, [&](int i, int thread) { render_row(scene, i, result.image, stats[std::size_t(thread)]); });
+    for (const RowStats& part : stats) merge(result, part);
     return result;
 }
 

@@ -59,7 +59,9 @@ GradingReport one_passed_check() {
     GradingReport report;
     ExerciseResult e;
     e.exercise = find_exercise(2);
-    e.checks = {CheckResult{"ex02.head_on", "head on", Outcome::passed, "", "", {}, false, {}}};
+    CheckResult check;
+    check.id = "ex02.head_on", check.title = "head on", check.outcome = Outcome::passed;
+    e.checks = {check};
     report.exercises.push_back(e);
     return report;
 }
