@@ -8,7 +8,7 @@
 # Every program that renders links the core with one of the two
 # implementations: `render` uses STUDENT_DIR, `render-reference` reference/.
 cmake_minimum_required(VERSION 3.25)
-project(raytracer VERSION 1.0 LANGUAGES CXX)
+project(raytracer VERSION 1.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +28,9 @@ option(RT_BUILD_TESTS "Build the test suite" ON)
 option(RT_SANITIZE "Build everything with AddressSanitizer and UBSan (tools/sanitize.sh)" OFF)
 option(RT_FUZZ "Build the libFuzzer targets in fuzz/ (Clang only; tools/fuzz.sh)" OFF)
 option(RT_BUILD_BENCH "Build the benchmark programs in bench/" ON)
+
+# Every program says its version (--version) and the grader writes it into its reports.
+add_compile_definitions(RT_VERSION="${PROJECT_VERSION}")
 
 # ---- compiler settings -------------------------------------------------------
 if(MSVC)

@@ -61,8 +61,7 @@ target_compile_definitions(grader_core
     RT_GRADER_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/references"
     RT_MANIFEST_SHA256="${RT_MANIFEST_SHA256}"
     RT_STUDENT_FOLDER="${RT_STUDENT_PATH}"
-    RT_REFERENCE_FOLDER="${PROJECT_SOURCE_DIR}/reference"
-    RT_VERSION="${PROJECT_VERSION}")
+    RT_REFERENCE_FOLDER="${PROJECT_SOURCE_DIR}/reference")
 
 # The judge's stand-ins for the exercise functions: each call goes to a worker.
 add_library(grader_proxy OBJECT worker/proxy.cpp)

@@ -79,6 +79,7 @@ Options parse_options(int argc, char** argv, bool teacher) {
             return args[++k];
         };
         if (a == "-h" || a == "--help") o.help = true;
+        else if (a == "--version") o.version = true;
         else if (a == "--list") o.list = true;
         else if (a == "-v" || a == "--verbose") o.verbose = true;
         else if (a == "--robustness") o.robustness = true;

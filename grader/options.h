@@ -14,6 +14,7 @@ struct Options {
     std::vector<int> exercises;  // empty = all code exercises
     bool list = false;
     bool help = false;
+    bool version = false;
     bool verbose = false;
     bool regenerate = false;  // grader-reference only
     bool robustness = false;  // the stress cases' lesson (grader --robustness)

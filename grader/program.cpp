@@ -21,6 +21,9 @@
 #include "grader/worker/worker_process.h"
 #include "tools/cli/terminal.h"
 
+#ifndef RT_VERSION
+#define RT_VERSION "?"
+#endif
 #ifndef RT_GRADER_REFERENCES
 #define RT_GRADER_REFERENCES "grader/references"
 #endif
@@ -168,6 +171,10 @@ int run_program(int argc, char** argv, bool teacher) {
     if (!o.child_kind.empty()) return run_child_mode(o);
     if (o.help) {
         std::printf("%s", tr(teacher ? "ui.usage_teacher" : "ui.usage").c_str());
+        return 0;
+    }
+    if (o.version) {
+        std::printf("%s %s (the raytracing course in C++)\n", teacher ? "grader-reference" : "grader", RT_VERSION);
         return 0;
     }
     if (o.list) {

@@ -42,6 +42,7 @@ function(rt_cli_test name exit_code regex)
 endfunction()
 
 rt_cli_test("help" 0 "usage: render-reference SCENE" ARGS --help)
+rt_cli_test("version" 0 "^render-reference [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version)
 rt_cli_test("list shows every scene" 0 "example1.*example2.*example3.*example4.*example5.*main" ARGS --list)
 rt_cli_test("renders main to main.png" 0 "wrote main.png \\(640 x 480\\)" CREATES main.png ARGS main)
 rt_cli_test("renders to -o at another size" 0 "wrote small.png \\(64 x 48\\)" CREATES small.png

@@ -24,7 +24,15 @@ int usage() {
 
 }  // namespace
 
+#ifndef RT_VERSION
+#define RT_VERSION "?"
+#endif
+
 int main(int argc, char** argv) {
+    if (argc == 2 && std::string(argv[1]) == "--version") {
+        std::printf("grader-worker %s (the raytracing course in C++)\n", RT_VERSION);
+        return 0;
+    }
     int k = 1;
 #if defined(_WIN32)
     // Windows: the judge names the inherited handles of the two channels.

@@ -242,6 +242,34 @@ add_test(NAME "grader attacks: the stubs include only the contract"
 set_tests_properties("grader attacks: including the teacher's solution is refused"
   "grader attacks: the stubs include only the contract" PROPERTIES LABELS "grader;attacks")
 
+# ---- render shows the student's functions as they are ----------------------------------------
+# A render program built like `render` (the student's build, so the plain
+# search) with a mutant's file: it gives the same picture as --brute-force,
+# also where the mutant breaks the contract the search structures rely on.
+function(render_same_as_brute_force mutant file scene)
+  get_filename_component(replaced ${file} NAME_WE)
+  set(program render-mutant-${mutant})
+  add_executable(${program} ${PROJECT_SOURCE_DIR}/tools/render/render.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mutants/${mutant}/${file})
+  target_compile_options(${program} PRIVATE $<$<NOT:$<CXX_COMPILER_ID:MSVC>>:-Wno-unused-parameter>)
+  foreach(part IN ITEMS sphere plane box shading)
+    if(NOT part STREQUAL replaced)
+      target_link_libraries(${program} PRIVATE grader_reference_${part})
+    endif()
+  endforeach()
+  target_link_libraries(${program} PRIVATE rt_scenes rt_cli rt_core)
+  target_compile_definitions(${program} PRIVATE RT_IMPLEMENTATION="student" RT_PROGRAM_NAME="render")
+  set_target_properties(${program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
+  file(MAKE_DIRECTORY ${work}/render_${mutant})
+  add_test(NAME "grader cli: render shows ${mutant} as it is (${scene})"
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:${program}>" "-DSCENE=${scene}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_same_render.cmake
+    WORKING_DIRECTORY ${work}/render_${mutant})
+  set_tests_properties("grader cli: render shows ${mutant} as it is (${scene})" PROPERTIES LABELS "grader;cli")
+endfunction()
+render_same_as_brute_force(ex07_no_side_test plane.cpp example5)
+render_same_as_brute_force(ex02_self_hit sphere.cpp main)
+render_same_as_brute_force(ex08_inward box.cpp example4)
+
 # ---- grader --robustness ------------------------------------------------------------------
 # The tutorial's formulas as a student writes them (bench/numerics/naive/,
 # the OBJECT library rt_naive_student that the numerics tests build anyway):
@@ -308,6 +336,8 @@ endfunction()
 
 grader_cli("help" grader 0 "usage: grader \\[EXERCISE" ARGS --help)
 grader_cli("help in German" grader 0 "Aufruf: grader" ARGS --help --lang de)
+grader_cli("version" grader 0 "^grader [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version)
+grader_cli("teacher version" grader-reference 0 "^grader-reference [0-9]+[.][0-9]+" ARGS --version)
 grader_cli("teacher help" grader-reference 0 "--regenerate" ARGS --help)
 grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*Exercises 1, 3, 6 are theory" ARGS --list)
 grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +13/13 +1/1 +passed\n\n" ARGS ex02)
@@ -320,6 +350,8 @@ grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
 grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)
 grader_cli("bad language" grader 2 "--lang expects en or de" ARGS --lang fr)
 grader_cli("regenerate is for teachers" grader 2 "unknown option '--regenerate'" ARGS --regenerate)
+grader_cli("a report file that cannot be written: status 2" grader-reference 2 "cannot write '/nonexistent-folder/results.json'"
+  ARGS 2 --json /nonexistent-folder/results.json)
 grader_cli("German messages" worker-stubs 1 "Aufgabe 2: Sphere::intersect.*noch nicht programmiert" ARGS 2 --lang de)
 grader_cli("JUnit XML" worker-stubs 1 "not implemented yet" CREATES junit.xml ARGS 4 --junit junit.xml)
 grader_cli("a picture of a stub is not rendered" worker-stubs 1

@@ -49,6 +49,7 @@ void usage(std::ostream& out, const char* program) {
         << "  --count N              object count of generated scenes (`random`)\n"
         << "  --seed S               random seed of generated scenes and of --spp (default 1)\n"
         << "  -h, --help             show this help\n"
+        << "  --version              show the version\n"
         << "\n"
         << "for benchmarks:\n"
         << "  --brute-force          one thread, every object asked for every ray: the plain\n"
@@ -148,6 +149,10 @@ int main(int argc, char** argv) {
         const Options o = rt::cli::parse_render_args(std::vector<std::string>(argv + 1, argv + argc));
         if (o.help) {
             usage(std::cout, program);
+            return 0;
+        }
+        if (o.version) {
+            std::cout << program << ' ' << RT_VERSION << " (the raytracing course in C++, " << RT_IMPLEMENTATION << " build)\n";
             return 0;
         }
         if (o.list) {

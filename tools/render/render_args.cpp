@@ -16,6 +16,7 @@ RenderArgs parse_render_args(const std::vector<std::string>& args) {
             return args[++k];
         };
         if (a == "-h" || a == "--help") o.help = true;
+        else if (a == "--version") o.version = true;
         else if (a == "--list") o.list = true;
         else if (a == "-o" || a == "--output") o.output = value();
         else if (a == "--width") o.width = int(parse_integer(a, value(), 1, max_image_side));

@@ -23,6 +23,7 @@ struct RenderArgs {
     SceneParams params;
     bool list = false;
     bool help = false;
+    bool version = false;
 };
 
 // args without the program name. Throws std::invalid_argument with a message
