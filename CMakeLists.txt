@@ -116,6 +116,10 @@ set(RT_STUDENT_WARNINGS
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wfloat-conversion -Wshadow>
   $<$<CXX_COMPILER_ID:Clang,AppleClang>:-Wabsolute-value>)
 target_compile_options(rt_student PRIVATE ${RT_STUDENT_WARNINGS})
+# The contract's headers precompiled once: a student's file then compiles in
+# a fraction of the time (tools/grader-class rebuilds a class file by file).
+set(RT_STUDENT_PRECOMPILED ${CMAKE_BINARY_DIR}/contract/core/shading.h ${CMAKE_BINARY_DIR}/contract/core/tracer.h)
+target_precompile_headers(rt_student PRIVATE ${RT_STUDENT_PRECOMPILED})
 if(NOT MSVC)
   # The stubs do not use their arguments yet; that is no mistake of the student.
   target_compile_options(rt_student PRIVATE -Wno-unused-parameter)

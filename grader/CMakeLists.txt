@@ -116,6 +116,10 @@ function(rt_add_swap_workers worker)
   if(TARGET rt_student_includes)
     add_dependencies(${worker}_unoptimised rt_student_includes)
   endif()
+  if(worker STREQUAL "grader-worker")
+    target_precompile_headers(${worker}_unoptimised PRIVATE ${RT_STUDENT_PRECOMPILED})
+  endif()
+  # Exercise number and the mangled name of its function (the Itanium ABI of GCC and Clang).
   set(swap_symbols
     2 _ZNK2rt6Sphere9intersectERKNS_4Vec3ES3_
     4 _ZNK2rt6Sphere10get_normalERKNS_4Vec3E
@@ -124,32 +128,46 @@ function(rt_add_swap_workers worker)
     8 _ZNK2rt3Box10get_normalERKNS_4Vec3E
     9 _ZN2rt19reflected_directionERKNS_4Vec3ES2_
     10 _ZN2rt17reflection_shaderERKNS_4Vec3ES2_S2_RKNS_5SceneEi)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${worker}-swap)
+  set(all_objects "")
+  set(pairs "")
+  set(numbers "")
   while(swap_symbols)
     list(POP_FRONT swap_symbols number symbol)
-    set(out ${CMAKE_CURRENT_BINARY_DIR}/${worker}-swap-${number})
+    list(APPEND numbers ${number})
+    list(APPEND pairs "${number}=${symbol}")
+    foreach(kind IN ITEMS student teacher)
+      foreach(k RANGE 3)
+        list(APPEND all_objects ${out}/${number}/${kind}-${k}.o)
+      endforeach()
+    endforeach()
+  endwhile()
+  # One command makes the objects of all seven (nm once per object).
+  list(JOIN pairs "|" keep)
+  add_custom_command(OUTPUT ${all_objects}
+    COMMAND ${CMAKE_COMMAND} -DOBJCOPY=${CMAKE_OBJCOPY} -DNM=${CMAKE_NM} "-DKEEP=${keep}"
+      "-DSTUDENT=$<JOIN:$<TARGET_OBJECTS:${worker}_unoptimised>,|>"
+      "-DTEACHER=$<JOIN:$<TARGET_OBJECTS:rt_reference_unoptimised>,|>"
+      -DOUT=${out} -P ${PROJECT_SOURCE_DIR}/tools/weaken_for_swap_in.cmake
+    DEPENDS ${worker}_unoptimised rt_reference_unoptimised $<TARGET_OBJECTS:${worker}_unoptimised>
+      $<TARGET_OBJECTS:rt_reference_unoptimised> ${PROJECT_SOURCE_DIR}/tools/weaken_for_swap_in.cmake
+    VERBATIM)
+  set_source_files_properties(${all_objects} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  get_target_property(folder ${worker} RUNTIME_OUTPUT_DIRECTORY)
+  foreach(number IN LISTS numbers)
     set(objects "")
     foreach(kind IN ITEMS student teacher)
       foreach(k RANGE 3)
-        list(APPEND objects ${out}/${kind}-${k}.o)
+        list(APPEND objects ${out}/${number}/${kind}-${k}.o)
       endforeach()
     endforeach()
-    add_custom_command(OUTPUT ${objects}
-      COMMAND ${CMAKE_COMMAND} -DOBJCOPY=${CMAKE_OBJCOPY} -DNM=${CMAKE_NM} -DKEEP=${symbol}
-        "-DSTUDENT=$<JOIN:$<TARGET_OBJECTS:${worker}_unoptimised>,|>"
-        "-DTEACHER=$<JOIN:$<TARGET_OBJECTS:rt_reference_unoptimised>,|>"
-        -DOUT=${out} -P ${PROJECT_SOURCE_DIR}/tools/weaken_for_swap_in.cmake
-      DEPENDS ${worker}_unoptimised rt_reference_unoptimised $<TARGET_OBJECTS:${worker}_unoptimised>
-        $<TARGET_OBJECTS:rt_reference_unoptimised> ${PROJECT_SOURCE_DIR}/tools/weaken_for_swap_in.cmake
-      VERBATIM)
     add_executable(${worker}-swap-${number} ${objects})
-    set_source_files_properties(${objects} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
     target_link_libraries(${worker}-swap-${number} PRIVATE grader_worker_main grader_shared rt_scenes rt_stress rt_core)
-    get_target_property(folder ${worker} RUNTIME_OUTPUT_DIRECTORY)
     if(folder)
       set_target_properties(${worker}-swap-${number} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${folder})
     endif()
     add_dependencies(${worker} ${worker}-swap-${number})
-  endwhile()
+  endforeach()
 endfunction()
 
 if(RT_SWAP_IN)

@@ -517,13 +517,21 @@ void run_scene(const GradingSettings& settings, const References& refs, const st
     const bool wanted = std::any_of(checks.begin(), checks.end(), [](const auto& c) { return !decided(c.second); });
     remove_pictures(settings.output, scene);  // old pictures would show another state of the code
     if (!wanted) return;
-    const WorkerRender rendered = render_in_worker(settings, scene, settings.worker);
+    const GradedScene& graded = *find_graded_scene(scene);
+    // An exercise whose checks ran out of time would make the student's own
+    // render run out of time too: with swap-in, go straight to the renders
+    // that judge each exercise alone.
+    const bool hopeless = !settings.swap_workers.empty() && std::any_of(graded.runs.begin(), graded.runs.end(), [&](int d) {
+        return units.count(d) && units.at(d).unit_checks_crashed();
+    });
+    WorkerRender rendered;
+    if (hopeless) rendered.outcome = Outcome::timed_out, rendered.message = tr("ui.rendering", {{"scene", scene}});
+    else rendered = render_in_worker(settings, scene, settings.worker);
     ScenePictures pictures;
     if (rendered.ok) pictures = write_pictures(settings.output, scene, rendered.render.image, refs.images.at(scene));
     const ManifestEntry& entry = *refs.manifest.find(scene);
     const bool own_render_passes = rendered.ok && pictures.comparison.passed && rendered.render.nan_pixels == 0 &&
                                    rendered.render.infinite_pixels == 0;
-    const GradedScene& graded = *find_graded_scene(scene);
     std::optional<SlowFunction> slow;
     bool slow_checked = false;
     for (auto& [number, check] : checks) {

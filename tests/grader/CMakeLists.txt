@@ -242,6 +242,16 @@ add_test(NAME "grader attacks: the stubs include only the contract"
 set_tests_properties("grader attacks: including the teacher's solution is refused"
   "grader attacks: the stubs include only the contract" PROPERTIES LABELS "grader;attacks")
 
+# ---- grading a class (tools/grader-class) ---------------------------------------------------
+# Its own build tree, made once in the work folder (about a minute the first time).
+if(validate AND UNIX)
+  add_test(NAME "grader class: a class of 8, grades.csv and report.html agree (in Chromium too)"
+    COMMAND ${CMAKE_COMMAND} "-DPYTHON=${Python3_EXECUTABLE}" "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DWORK=${work}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_class.cmake)
+  set_tests_properties("grader class: a class of 8, grades.csv and report.html agree (in Chromium too)"
+    PROPERTIES LABELS "grader;class" TIMEOUT 1200)
+endif()
+
 # ---- render shows the student's functions as they are ----------------------------------------
 # A render program built like `render` (the student's build, so the plain
 # search) with a mutant's file: it gives the same picture as --brute-force,
