@@ -74,8 +74,17 @@ target_link_libraries(rt_core PRIVATE PNG::PNG ZLIB::ZLIB)
 # core's calls to Sphere::intersect & co. always find them.
 set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp)
 
+# The student edition (tools/make-student-edition) has no reference/: then
+# everything that needs the teacher's code is left out (render-reference,
+# grader-reference, swap-in, the developers' tests, the benchmarks).
+set(RT_HAVE_REFERENCE OFF)
+if(EXISTS ${PROJECT_SOURCE_DIR}/reference/sphere.cpp)
+  set(RT_HAVE_REFERENCE ON)
+endif()
+
 list(TRANSFORM RT_EXERCISE_FILES PREPEND ${PROJECT_SOURCE_DIR}/reference/ OUTPUT_VARIABLE RT_REFERENCE_SOURCES)
 # (The lists RT_REFERENCE_SOURCES and RT_STUDENT_SOURCES also serve the grader's swap-in workers.)
+if(RT_HAVE_REFERENCE)
 add_library(rt_reference OBJECT ${RT_REFERENCE_SOURCES})
 target_link_libraries(rt_reference PUBLIC rt_core)
 
@@ -89,6 +98,7 @@ target_link_libraries(rt_naive PUBLIC rt_core)
 target_compile_definitions(rt_naive PRIVATE RT_TUTORIAL_SHADOW_TEST)
 add_library(rt_naive_student OBJECT ${RT_NAIVE_SOURCES})
 target_link_libraries(rt_naive_student PUBLIC rt_core)
+endif()
 
 cmake_path(ABSOLUTE_PATH STUDENT_DIR BASE_DIRECTORY ${PROJECT_SOURCE_DIR} NORMALIZE OUTPUT_VARIABLE RT_STUDENT_PATH)
 foreach(file IN LISTS RT_EXERCISE_FILES)
@@ -157,7 +167,11 @@ function(rt_add_render name implementation)
   target_compile_definitions(${name} PRIVATE RT_IMPLEMENTATION="${implementation}" RT_PROGRAM_NAME="${name}")
 endfunction()
 rt_add_render(render student)
-rt_add_render(render-reference reference)
+if(RT_HAVE_REFERENCE)
+  rt_add_render(render-reference reference)
+endif()
+# The teacher's pictures of the scenes at the render size, for render --compare.
+target_compile_definitions(render PRIVATE RT_TEACHER_PICTURES="${PROJECT_SOURCE_DIR}/exercises/pictures")
 
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
@@ -167,13 +181,19 @@ endif()
 # ---- tests --------------------------------------------------------------------
 if(RT_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  if(RT_HAVE_REFERENCE)
+    add_subdirectory(tests)
+  endif()
+  # The tests a student edition has too (they need no teacher's code).
+  add_subdirectory(tests/edition)
 endif()
 
 # The fuzz targets and the replay of their regression inputs (after the tests:
 # their CTest tests need enable_testing()).
-add_subdirectory(fuzz)
+if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
 # ---- benchmarks (bench/README.md; only smoke tests in CTest) --------------------
-if(RT_BUILD_BENCH)
+if(RT_BUILD_BENCH AND RT_HAVE_REFERENCE AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

@@ -75,8 +75,10 @@ target_compile_definitions(grader_main_teacher PRIVATE RT_GRADER_TEACHER=1)
 
 add_executable(grader)
 target_link_libraries(grader PRIVATE grader_main grader_core grader_shared grader_proxy rt_scenes rt_cli rt_core)
-add_executable(grader-reference)
-target_link_libraries(grader-reference PRIVATE grader_main_teacher grader_core grader_shared grader_proxy rt_scenes rt_cli rt_core)
+if(RT_HAVE_REFERENCE)
+  add_executable(grader-reference)
+  target_link_libraries(grader-reference PRIVATE grader_main_teacher grader_core grader_shared grader_proxy rt_scenes rt_cli rt_core)
+endif()
 
 # ---- workers -----------------------------------------------------------------------
 add_library(grader_worker_main OBJECT worker/main.cpp worker/serve.cpp worker/modes.cpp worker/channel.cpp)
@@ -89,10 +91,12 @@ function(rt_add_worker name)
   target_link_libraries(${name} PRIVATE grader_worker_main grader_shared ${ARGN} rt_scenes rt_stress rt_core)
 endfunction()
 rt_add_worker(grader-worker rt_student)
-rt_add_worker(grader-worker-reference rt_reference)
 # The judge starts the worker it was built with.
 add_dependencies(grader grader-worker)
-add_dependencies(grader-reference grader-worker-reference)
+if(RT_HAVE_REFERENCE)
+  rt_add_worker(grader-worker-reference rt_reference)
+  add_dependencies(grader-reference grader-worker-reference)
+endif()
 
 # ---- swap-in workers (Linux: ELF objects, objcopy and nm) ------------------------------
 # grader-worker-swap-N judges exercise N with the teacher's code for every
@@ -102,7 +106,7 @@ add_dependencies(grader-reference grader-worker-reference)
 # and exercise 10's unit checks). Elsewhere those checks are left out of N's
 # score, and the report says so.
 set(RT_SWAP_IN OFF)
-if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_OBJCOPY AND CMAKE_NM AND NOT MSVC)
+if(RT_HAVE_REFERENCE AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_OBJCOPY AND CMAKE_NM AND NOT MSVC)
   set(RT_SWAP_IN ON)
 endif()
 # rt_add_swap_workers(WORKER SOURCES...): the swap-in workers WORKER-swap-N
@@ -178,10 +182,12 @@ if(RT_SWAP_IN)
 endif()
 
 # The reference solution file by file, so that a test fixture can replace one file.
-foreach(file IN ITEMS sphere plane box shading)
-  add_library(grader_reference_${file} OBJECT ${PROJECT_SOURCE_DIR}/reference/${file}.cpp)
-  target_link_libraries(grader_reference_${file} PUBLIC rt_core)
-endforeach()
+if(RT_HAVE_REFERENCE)
+  foreach(file IN ITEMS sphere plane box shading)
+    add_library(grader_reference_${file} OBJECT ${PROJECT_SOURCE_DIR}/reference/${file}.cpp)
+    target_link_libraries(grader_reference_${file} PUBLIC rt_core)
+  endforeach()
+endif()
 
 # rt_add_grader_fixture(NAME FILE): a worker whose one exercise file FILE
 # (sphere.cpp, plane.cpp, box.cpp or shading.cpp by its name) replaces the
@@ -216,7 +222,7 @@ function(rt_add_grader_fixture name file)
   endif()
 endfunction()
 
-if(RT_BUILD_TESTS)
+if(RT_BUILD_TESTS AND RT_HAVE_REFERENCE)
   enable_testing()
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/grader ${CMAKE_BINARY_DIR}/tests/grader)
 endif()

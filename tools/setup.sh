@@ -53,7 +53,11 @@ if [ ! -f build/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then gener
 # shellcheck disable=SC2086  # $generator is empty or two words
 cmake -S . -B build $generator -DCMAKE_BUILD_TYPE=Release
 cmake --build build --parallel
-build/bin/render-reference main -o build/main.png
+if [ -x build/bin/render-reference ]; then
+    build/bin/render-reference main -o build/main.png
+else  # a student edition: no teacher's code, but the teacher's pictures
+    cp exercises/pictures/main.png build/main.png
+fi
 say ""
 say "setup: done. build/main.png shows the picture you will be able to render yourself."
 say "       Your own code renders with: build/bin/render main   (black until you solve the exercises)"

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -48,6 +50,8 @@ void usage(std::ostream& out, const char* program) {
         << "  --offset X,Y,Z         then move the whole scene by (X, Y, Z)\n"
         << "  --count N              object count of generated scenes (`random`)\n"
         << "  --seed S               random seed of generated scenes and of --spp (default 1)\n"
+        << "  --compare              write yours | the teacher's picture | where they differ,\n"
+        << "                         side by side, and count the pixels that differ\n"
         << "  -h, --help             show this help\n"
         << "  --version              show the version\n"
         << "\n"
@@ -95,6 +99,48 @@ private:
     Clock::time_point start_, last_;
 };
 
+// The teacher's picture of the scene (exercises/pictures/SCENE.png, 640 x 480).
+rt::Image teacher_picture(const std::string& scene) {
+#ifdef RT_TEACHER_PICTURES
+    const std::string path = std::string(RT_TEACHER_PICTURES) + "/" + scene + ".png";
+#else
+    const std::string path = "exercises/pictures/" + scene + ".png";
+#endif
+    try {
+        return rt::read_png(path, rt::PngFormat::any);
+    } catch (const rt::Error& e) {
+        throw std::invalid_argument("there is no teacher's picture of " + scene + " to compare with (" + e.what() +
+                                    "); the pictures are those of exercises/pictures/");
+    }
+}
+
+// Writes yours | the teacher's | the difference (bright where they differ)
+// side by side; returns the number of pixels that differ by more than 1 level.
+int write_comparison(const std::string& output, const std::string& scene, const rt::Image& mine) {
+    const rt::Image teacher = teacher_picture(scene);
+    if (teacher.width != mine.width || teacher.height != mine.height)
+        throw std::invalid_argument("the teacher's picture of " + scene + " has another size");
+    rt::Image strip(3 * mine.width, mine.height);
+    int differing = 0;
+    for (int i = 0; i < mine.height; ++i)
+        for (int j = 0; j < mine.width; ++j) {
+            const std::uint8_t* a = mine.pixel(i, j);
+            const std::uint8_t* b = teacher.pixel(i, j);
+            int largest = 0;
+            for (int c = 0; c < 3; ++c) {
+                strip.pixel(i, j)[c] = a[c];
+                strip.pixel(i, j + mine.width)[c] = b[c];
+                largest = std::max(largest, std::abs(int(a[c]) - int(b[c])));
+            }
+            if (largest > 1) ++differing;
+            const std::uint8_t shade = std::uint8_t(std::min(255, 4 * largest));
+            std::uint8_t* d = strip.pixel(i, j + 2 * mine.width);
+            d[0] = shade, d[1] = shade, d[2] = std::uint8_t(shade / 2);
+        }
+    rt::write_png(output, strip);
+    return differing;
+}
+
 int run(const Options& o, const char* program) {
     const rt::SceneInfo* info = rt::find_scene(o.scene);
     if (info == nullptr) {
@@ -102,6 +148,9 @@ int run(const Options& o, const char* program) {
         list_scenes(std::cerr);
         return 2;
     }
+    if (o.compare && (o.width || o.height || o.scale != 1.0 || !(o.offset == rt::Vec3{0.0, 0.0, 0.0}) || o.samples_per_pixel != 1))
+        throw std::invalid_argument("--compare renders the scene as the teacher's picture shows it: leave out "
+                                    "--width, --height, --scale, --offset and --spp");
     const int width = o.width.value_or(640);
     const int height = o.height.value_or(o.width ? std::max(1, (width * 3) / 4) : 480);
     rt::check_resolution(width, height);  // before anything is allocated
@@ -129,8 +178,16 @@ int run(const Options& o, const char* program) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bar.finish();
 
-    rt::write_png(output, image);
-    std::printf("%s: wrote %s (%d x %d) in %.3f s\n", program, output.c_str(), width, height, seconds);
+    if (o.compare) {
+        const int differing = write_comparison(output, o.scene, image);
+        std::printf("%s: wrote %s (%d x %d, yours | the teacher's picture | where they differ) in %.3f s\n", program,
+                    output.c_str(), width, height, seconds);
+        std::printf("%d pixels differ from the teacher's picture by more than 1 level%s\n", differing,
+                    differing == 0 ? ": the same picture" : "");
+    } else {
+        rt::write_png(output, image);
+        std::printf("%s: wrote %s (%d x %d) in %.3f s\n", program, output.c_str(), width, height, seconds);
+    }
     if (stats.nan_pixels > 0) {
         std::fprintf(stderr,
                      "warning: %lld pixels came out as NaN (not a number) and are drawn magenta: some function\n"

@@ -18,6 +18,7 @@ struct RenderArgs {
     int threads = 0;
     int samples_per_pixel = 1;  // --spp
     bool brute_force = false;   // --brute-force: the benchmarks' plain search
+    bool compare = false;       // --compare: beside the teacher's picture of the scene
     double scale = 1.0;
     Vec3 offset{0.0, 0.0, 0.0};
     SceneParams params;
