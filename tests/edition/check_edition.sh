@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# CI's check of the student edition (run by .ci/run): it is written from this
+# checkout, works with its own README's two commands, its stubs score 0, and
+# the teacher's four files dropped into its student/ score full points. So
+# the edition cannot drift from the master.
+#
+#   tests/edition/check_edition.sh [WORK_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+work=${1:-$(mktemp -d)}
+edition="$work/edition"
+tools/make-student-edition "$edition" --force
+for gone in reference exercises/en/solutions exercises/de/solutions tests/grader/mutants bench fuzz; do
+    [ ! -e "$edition/$gone" ] || { echo "edition: $gone must not be in the student edition" >&2; exit 1; }
+done
+score() { python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['score'])" "$1"; }
+(
+    cd "$edition"
+    # The README's two commands, as a student runs them.
+    tools/setup.sh
+    cmake --build build && ctest --test-dir build --output-on-failure --parallel 4
+    build/bin/grader --json "$work/stubs.json" > /dev/null || true
+    [ "$(score "$work/stubs.json")" = "0.0" ] || { echo "edition: the stubs score $(score "$work/stubs.json"), not 0" >&2; exit 1; }
+    cp "$OLDPWD"/reference/sphere.cpp "$OLDPWD"/reference/plane.cpp "$OLDPWD"/reference/box.cpp "$OLDPWD"/reference/shading.cpp student/
+    cmake --build build
+    build/bin/grader --json "$work/reference.json" > /dev/null
+    [ "$(score "$work/reference.json")" = "70.0" ] || { echo "edition: the teacher's files score $(score "$work/reference.json"), not 70" >&2; exit 1; }
+)
+echo "edition: ok (stubs 0, the teacher's files 70 of 70)"
