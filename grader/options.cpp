@@ -88,6 +88,7 @@ Options parse_options(int argc, char** argv, bool teacher) {
         else if (a == "-o" || a == "--output") o.output = value();
         else if (a == "--references") o.references = value();
         else if (a == "--worker") o.worker = value();
+        else if (a == "--points") o.points = value();
         else if (a == "--timeout") o.timeout_seconds = parse_seconds(a, value());
         else if (a == "--memory") o.memory_mb = parse_count(a, value(), 1 << 20);
         else if (a == "--seed") o.seed = std::uint64_t(parse_count(a, value(), 4294967295LL));

@@ -26,6 +26,7 @@ struct Options {
     long long memory_mb = 2048;
     std::optional<std::uint64_t> seed;  // --seed; without it a graded run draws a fresh one
     std::string worker;       // --worker: the program that runs the student's code
+    std::string points;       // --points: the teacher's points file ("" = the defaults)
 
     // The internal child mode (--internal-child unit ex02).
     std::string child_kind, child_target, result;

@@ -17,6 +17,7 @@
 #include "grader/children/process.h"
 #include "grader/images/references.h"
 #include "grader/report/report.h"
+#include "grader/scoring.h"
 #include "grader/robustness/robustness.h"
 #include "grader/worker/worker_process.h"
 #include "tools/cli/terminal.h"
@@ -118,7 +119,8 @@ GradingSettings settings_from(const Options& o, const char* argv0, bool teacher)
     if (o.worker.empty()) settings.student_folder = teacher ? RT_REFERENCE_FOLDER : RT_STUDENT_FOLDER;
     settings.output = o.output;
     settings.limits = {o.timeout_seconds, o.memory_mb};
-    settings.seed = o.seed ? *o.seed : fresh_seed();
+    // --seed, else the teacher's points file, else a fresh one.
+    settings.seed = o.seed ? *o.seed : points_policy().seed ? *points_policy().seed : fresh_seed();
     return settings;
 }
 
@@ -180,6 +182,14 @@ int run_program(int argc, char** argv, bool teacher) {
     if (o.list) {
         list_exercises();
         return 0;
+    }
+    if (!o.points.empty()) {
+        try {
+            set_points_policy(read_points(o.points));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
+            return 2;
+        }
     }
     if (o.regenerate) return regenerate_references(settings_from(o, argv[0], teacher));
     return grade_and_report(o, argv[0], teacher);

@@ -360,6 +360,11 @@ grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
 grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)
 grader_cli("bad language" grader 2 "--lang expects en or de" ARGS --lang fr)
 grader_cli("regenerate is for teachers" grader 2 "unknown option '--regenerate'" ARGS --regenerate)
+grader_run("a teacher's points file: 15 for exercise 2, exercise 9 not counted" reference grader-reference 0 all_pass
+  SCORE 65 VALIDATE "${validate}" REGEX "seed 42" ARGS --points ${CMAKE_CURRENT_SOURCE_DIR}/points_test.json)
+grader_cli("a points file with a theory exercise" grader 2 "points_bad.json: .3. is not a code exercise"
+  ARGS --points ${CMAKE_CURRENT_SOURCE_DIR}/points_bad.json)
+grader_cli("the course's points file" grader-reference 0 "Every exercise checked here passes" ARGS 2 --points ${PROJECT_SOURCE_DIR}/grader/points.json)
 grader_cli("a report file that cannot be written: status 2" grader-reference 2 "cannot write '/nonexistent-folder/results.json'"
   ARGS 2 --json /nonexistent-folder/results.json)
 grader_cli("German messages" worker-stubs 1 "Aufgabe 2: Sphere::intersect.*noch nicht programmiert" ARGS 2 --lang de)
