@@ -74,6 +74,16 @@ bool GradingReport::all_passed() const {
     return std::all_of(exercises.begin(), exercises.end(), [](const ExerciseResult& e) { return e.passed(); });
 }
 
+bool ExerciseResult::judged_passed() const {
+    if (not_implemented) return false;
+    return std::all_of(checks.begin(), checks.end(),
+                       [](const CheckResult& c) { return c.outcome == Outcome::passed || !c.counted; });
+}
+
+bool GradingReport::judged_passed() const {
+    return std::all_of(exercises.begin(), exercises.end(), [](const ExerciseResult& e) { return e.judged_passed(); });
+}
+
 namespace {
 
 // ---- unit checks ------------------------------------------------------------------

@@ -46,6 +46,9 @@ struct ExerciseResult {
 
     int count(bool images, bool passed_only) const;
     bool passed() const;
+    // Every check that counts passes: those left out of the score (they wait
+    // for another exercise, without swap-in) do not make it fail.
+    bool judged_passed() const;
     bool unit_checks_passed() const;
     bool unit_checks_crashed() const;  // a crash or a time-out in the unit checks
     bool unit_checks_blocked() const;  // some wait for another exercise
@@ -89,6 +92,7 @@ struct GradingReport {
     std::vector<GradedFile> files;    // the student's files (when the worker is the build's own)
     bool swap_in = false;
     bool all_passed() const;
+    bool judged_passed() const;  // the exit status: every counted check of every exercise passes
 };
 
 // A graded scene rendered by a worker (grader-worker render SCENE) at the

@@ -142,7 +142,11 @@ int grade_and_report(const Options& o, const char* argv0, bool teacher) {
             return 2;
         }
         print_report(stdout, report, {cli::use_colour(stdout), o.verbose});
-        status = report.all_passed() ? 0 : 1;
+        // What the exit status says (GitHub Classroom scores each exercise by
+        // it): every check that counts passes; one that waits for another
+        // exercise, left out of the score, does not fail this one.
+        status = report.judged_passed() ? 0 : 1;
+        if (!report.errors.empty()) status = 2;  // stale references: the grade cannot be trusted
     }
     if (!o.robustness) return write_report_files(o, &report, {}) ? status : 2;
     RobustnessReport lesson;

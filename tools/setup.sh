@@ -22,7 +22,7 @@ if command -v dpkg-query >/dev/null 2>&1; then
     missing=""
     # python3 runs the sheets' tests and tools/grader-class; chromium takes the
     # test screenshots of the pages the grader writes.
-    for package in doctest-dev libstb-dev libpng-dev nlohmann-json3-dev python3 chromium; do
+    for package in doctest-dev libstb-dev libpng-dev nlohmann-json3-dev python3 python3-yaml chromium; do
         dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing="$missing $package"
     done
     if [ -n "$missing" ]; then

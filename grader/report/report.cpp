@@ -143,7 +143,9 @@ void print_report(std::FILE* out, const GradingReport& report, const PrintStyle&
     std::fprintf(out, "\n%s\n", tr("ui.pictures_folder", {{"path", report.output}}).c_str());
     std::fprintf(out, "%s\n", tr("ui.seed", {{"seed", std::to_string(report.seed)}}).c_str());
     const bool all = report.all_passed();
-    const std::string summary = all ? tr("ui.summary.all_passed") : tr("ui.summary.not_all");
+    const std::string summary = all                    ? tr("ui.summary.all_passed")
+                                : report.judged_passed() ? tr("ui.summary.all_judged")
+                                                         : tr("ui.summary.not_all");
     std::fprintf(out, "%s\n", painted(summary, all ? Tone::good : Tone::bad, style.colour).c_str());
 }
 

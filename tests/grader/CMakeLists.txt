@@ -252,6 +252,16 @@ if(validate AND UNIX)
     PROPERTIES LABELS "grader;class" TIMEOUT 1200)
 endif()
 
+# ---- GitHub Classroom (tools/make-classroom-workflow) ---------------------------------------
+if(validate)
+  add_test(NAME "grader class: the Classroom workflow is valid and its steps score a correct and a wrong submission"
+    COMMAND ${CMAKE_COMMAND} -E chdir ${PROJECT_SOURCE_DIR} sh -c
+      "${Python3_EXECUTABLE} tools/make-classroom-workflow -o '${work}/classroom.yml' && ${Python3_EXECUTABLE} tests/grader/check_classroom.py '${work}/classroom.yml' --judge '$<TARGET_FILE:grader>' --correct '$<TARGET_FILE:grader-worker-reference>' --wrong '$<TARGET_FILE:worker-mutant-ex05_wrong_sign>:5' --points grader/points.json --repo ."
+  )
+  set_tests_properties("grader class: the Classroom workflow is valid and its steps score a correct and a wrong submission"
+    PROPERTIES LABELS "grader;class")
+endif()
+
 # ---- render shows the student's functions as they are ----------------------------------------
 # A render program built like `render` (the student's build, so the plain
 # search) with a mutant's file: it gives the same picture as --brute-force,
@@ -399,7 +409,7 @@ grader_damaged(grey 2 "not an 8-bit RGB PNG without alpha \\(grey\\)")
 grader_damaged(tampered 2 "example1.png is not the file listed in manifest.txt")
 grader_damaged(no_manifest 2 "manifest.txt is missing")
 grader_damaged(bad_manifest 2 "manifest.txt, line [0-9]+: the grader does not understand")
-grader_damaged(definition 1 "error: the scene example1 has changed since its reference image was made, so its picture cannot be judged")
+grader_damaged(definition 2 "error: the scene example1 has changed since its reference image was made, so its picture cannot be judged")
 grader_damaged(tolerance 0 "warning: the reference images were made for the tolerance 'levels=99 pixels=99'")
 
 file(MAKE_DIRECTORY ${work}/regenerate)
