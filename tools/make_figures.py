@@ -361,13 +361,23 @@ def light():
     m, r = (4.0, 1.8), 1.7
     L = (7.4, 4.2)
     f.circle(m, r, INK, fill=FILL)
-    # the dark half (seen from L): the points where n·l < 0, shaded by a half disc
+    # The dark part: the points where n·l < 0. The lamp is at a finite
+    # distance, so its light reaches less than half the sphere: the boundary
+    # (the terminator) is where the lines from L touch the circle, at the
+    # angle gamma from the direction m -> L with cos(gamma) = r / |L - m|
+    # (the solution of exercise 3; here gamma is about 66 degrees).
     to_light = unit(sub(L, m))
     ang = math.atan2(to_light[1], to_light[0])
-    steps = 40
-    pts = [add(m, mul(r, (math.cos(ang + math.pi / 2 + math.pi * k / steps),
-                          math.sin(ang + math.pi / 2 + math.pi * k / steps)))) for k in range(steps + 1)]
+    gamma = math.acos(r / length(sub(L, m)))
+    steps = 48
+    dark = 2 * math.pi - 2 * gamma
+    pts = [add(m, mul(r, (math.cos(ang + gamma + dark * k / steps),
+                          math.sin(ang + gamma + dark * k / steps)))) for k in range(steps + 1)]
     f.polyline(pts, "none", 0, fill="#c5ced8", closed=True)
+    # the two lines from the lamp that touch the sphere on the terminator
+    for side in (1, -1):
+        touch = add(m, mul(r, (math.cos(ang + side * gamma), math.sin(ang + side * gamma))))
+        f.line(L, touch, MUTED, 1, dash="3 4")
     f.circle(m, r, INK)
     f.dot(m, MUTED, 2.5)
     f.text(m, "^m", colour=MUTED, dx=-18, dy=6, size=16)
@@ -378,7 +388,7 @@ def light():
     f.dot(L, LIGHT, 7)
     f.text(L, "^L", colour=LIGHT, dx=20, dy=-12)
     # the point P, its normal and the light direction
-    phi = math.radians(78)
+    phi = math.radians(62)
     n = (math.cos(phi), math.sin(phi))
     P = add(m, mul(r, n))
     l = unit(sub(L, P))
