@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "grader/robustness/stress/compared_kernels.h"
 #include "grader/robustness/stress/stress.h"
 #include "core/renderer.h"
 #include "core/scene_registry.h"

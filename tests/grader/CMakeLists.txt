@@ -32,7 +32,7 @@ doctest_discover_tests(grader_selftest TEST_PREFIX "grader unit: ")
 # The parts of grader --robustness (label robustness too, so that
 # ctest -L robustness runs everything about it).
 add_executable(grader_robustness_selftest unit/main.cpp unit/test_robustness.cpp)
-target_link_libraries(grader_robustness_selftest PRIVATE grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(grader_robustness_selftest PRIVATE rt_stress_compared grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)
 doctest_discover_tests(grader_robustness_selftest TEST_PREFIX "grader unit: ")
 # Their labels are set once CTest knows the discovered tests: doctest's
 # PROPERTIES would pass a list of labels on unquoted (only the first arrives).

@@ -4,7 +4,7 @@
 add_executable(rt_numerics_tests
   ${PROJECT_SOURCE_DIR}/tests/test_main.cpp
   test_scale_invariance.cpp test_stress.cpp test_kernels.cpp)
-target_link_libraries(rt_numerics_tests PRIVATE rt_stress rt_reference rt_scenes rt_core doctest::doctest)
+target_link_libraries(rt_numerics_tests PRIVATE rt_stress_compared rt_stress rt_reference rt_scenes rt_core doctest::doctest)
 doctest_discover_tests(rt_numerics_tests
   TEST_PREFIX "numerics: "
   PROPERTIES LABELS numerics

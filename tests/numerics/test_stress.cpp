@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "grader/robustness/stress/compared_kernels.h"
 #include "grader/robustness/stress/stress.h"
 
 namespace {

@@ -1,7 +1,8 @@
 # The exercise sheets (exercises/en, exercises/de) checked against the code
 # they describe: exercise numbers in both languages, links and pictures, every
 # file, function, scene and render/grader command they name, the stubs'
-# signatures, and the code and output they show. Label: sheets.
+# signatures, and the code and output they show; and one statement of sheet 4
+# against a render of example2 (check_example2_light.py). Label: sheets.
 #
 # The checkers are Python 3 scripts (standard library only). Without python3
 # the tests are reported as skipped, with the reason, instead of failing.
@@ -18,7 +19,8 @@ find_package(Python3 COMPONENTS Interpreter)
 set(RT_SHEET_TESTS
   "sheets: the sheets match the code"
   "sheets: the figures are what tools/make_figures.py draws"
-  "sheets: the checker catches broken sheets")
+  "sheets: the checker catches broken sheets"
+  "sheets: the light boundary of example2 on sheet 4 matches a render")
 
 if(Python3_Interpreter_FOUND)
   add_test(NAME "sheets: the sheets match the code"
@@ -29,6 +31,11 @@ if(Python3_Interpreter_FOUND)
     COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/make_figures.py --check)
   add_test(NAME "sheets: the checker catches broken sheets"
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/test_checker.py --repo ${PROJECT_SOURCE_DIR})
+  # Sheet 4 says the lit part of example2 reaches below the disc's centre: render
+  # it with the teacher's code and look (well under a second).
+  add_test(NAME "sheets: the light boundary of example2 on sheet 4 matches a render"
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_example2_light.py
+      --render $<TARGET_FILE:render-reference>)
   set_tests_properties(${RT_SHEET_TESTS} PROPERTIES LABELS sheets)
 else()
   set(reason "python3 was not found, so the exercise sheets are not checked. Install Python 3 (Debian/Ubuntu: apt-get install python3; elsewhere python.org) and configure again.")

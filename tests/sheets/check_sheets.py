@@ -22,7 +22,8 @@ What it checks (every failure names the sheet and the line):
   - code blocks marked <!-- same as: PATH --> equal that file, and blocks marked
     <!-- output of: PATH --> equal what the program built from PATH prints
     (given with --run PATH=PROGRAM; without it that check is reported as skipped);
-  - the German sheets use "ss", never "ß".
+  - the German sheets use "ss", never "ß", and address the reader with "du":
+    no formal "Sie"/"Ihr" inside a sentence, no capitalised "Du"/"Dein" there.
 
 A sheet may list names that deliberately do not exist in the repository (files
 the student creates, external headers, Python names) in a comment
@@ -40,11 +41,16 @@ from pathlib import Path
 LANGS = {"en": "Exercise", "de": "Aufgabe"}
 SOLUTION_SUFFIX = {"en": "-solutions.md", "de": "-loesungen.md"}
 PROGRAMS = {"render", "render-reference", "grader"}
-RENDER_OPTIONS_WITH_VALUE = {"-o", "--output", "--width", "--height", "--threads", "--scale",
+RENDER_OPTIONS_WITH_VALUE = {"-o", "--output", "--width", "--height", "--threads", "--spp", "--scale",
                              "--offset", "--count", "--seed"}
-RENDER_FLAGS = {"--list", "-h", "--help"}
-GRADER_OPTIONS_WITH_VALUE = {"--lang", "--json", "--junit", "--timeout"}
-GRADER_FLAGS = {"--list", "-h", "--help", "--robustness"}
+RENDER_FLAGS = {"--list", "-h", "--help", "--version", "--brute-force"}
+GRADER_OPTIONS_WITH_VALUE = {"--lang", "--json", "--junit", "--timeout", "--seed", "-o", "--output"}
+GRADER_FLAGS = {"--list", "-h", "--help", "--version", "--robustness", "-v", "--verbose"}
+# The German sheets say "du", as the grader's German messages do: the formal
+# "Sie" and its forms are allowed only at the start of a sentence (where they
+# may mean "she", "it" or "they"), and the forms of "du" are capitalised only there.
+FORMAL = {"Sie", "Ihnen", "Ihr", "Ihre", "Ihren", "Ihrem", "Ihrer", "Ihres"}
+INFORMAL_CAPITALISED = {"Du", "Dich", "Dir", "Dein", "Deine", "Deinen", "Deinem", "Deiner", "Deines"}
 KEYWORDS = {"if", "for", "while", "switch", "return", "sizeof", "catch", "else", "int", "double",
             "main", "decltype", "static_cast"}
 BUILD_PATHS = {"build", "build/bin", "build/bin/Release", "build/main.png"}
@@ -122,6 +128,8 @@ class Checker:
         if lang == "de" and "ß" in text:
             line = next(i for i, l in enumerate(lines, 1) if "ß" in l)
             self.error(f"{name}:{line}", "German sheets use 'ss', never 'ß' (Swiss spelling)")
+        if lang == "de":
+            self._check_address(name, lines)
         self._check_links(path, name, lines, is_solution)
         self._check_marked_blocks(name, lines)
         in_block, block_lang = False, ""
@@ -156,6 +164,37 @@ class Checker:
                     self.error(f"{name}:{number}", f"heading '{m.group(1)}' in a sheet that should say '{word}'")
                 numbers.append(int(m.group(2)))
         return numbers
+
+    # ---- German: one form of address ----
+    def _check_address(self, name, lines):
+        """Flags a formal "Sie"/"Ihr..." or a capitalised "Du"/"Dein..." that is not at
+        the start of a sentence (prose only: code blocks, inline code, formulas,
+        comments and link targets are left out)."""
+        start = True  # the next word starts a sentence
+        in_block = False
+        for number, line in enumerate(lines, 1):
+            if re.match(r"\s*```", line):
+                in_block = not in_block
+                start = True
+                continue
+            if in_block:
+                continue
+            text = re.sub(r"<!--.*?-->|`[^`]*`|\$[^$]*\$|\]\([^)]*\)", " ", line)
+            if not text.strip() or re.match(r"\s*(#|[-*+]\s|\d+\.\s|\|)", text):
+                start = True  # a paragraph, heading, list item or table row begins
+            for token in re.finditer(r"[^\W\d_]+|[.!?:;(«|]|\S", text):
+                word = token.group(0)
+                if word in ".!?:;(«|":
+                    start = True
+                    continue
+                if not word[0].isalpha():
+                    continue  # emphasis, quotes, dashes, digits: the state stays
+                if not start and word in FORMAL:
+                    self.error(f"{name}:{number}", f"'{word}' inside a sentence: the German sheets say "
+                                                   "'du' (dich, dir, dein), as the grader does")
+                elif not start and word in INFORMAL_CAPITALISED:
+                    self.error(f"{name}:{number}", f"'{word}' inside a sentence: write it in lower case")
+                start = False
 
     # ---- links ----
     def _check_links(self, path, name, lines, is_solution):

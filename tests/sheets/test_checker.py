@@ -55,6 +55,14 @@ MUTANTS = [
     ("the grader folder is gone", "grader", None, None, "there is no grader/ folder"),
     ("the grader's CMake file has no grader", "grader/CMakeLists.txt", "", "add_executable(grader-reference main.cpp)\n",
      "declares no program 'grader'"),
+    ("an unknown grader option", "exercises/en/02-getting-started.md", "build/bin/grader 2 -v",
+     "build/bin/grader 2 --verbsoe", "unknown grader argument '--verbsoe'"),
+    ("a German sheet says Sie", "exercises/de/05-ebene.md", "Verwende deine Bedingungen",
+     "Verwenden Sie Ihre Bedingungen", "'Sie' inside a sentence: the German sheets say 'du'"),
+    ("a German sheet says Ihnen", "exercises/de/02-erste-schritte.md", "dir deine Lehrperson gibt",
+     "Ihnen Ihre Lehrperson gibt", "'Ihnen' inside a sentence"),
+    ("a capitalised Deine inside a sentence", "exercises/de/03-kugel.md", "Setze deine Antwort",
+     "Setze Deine Antwort", "'Deine' inside a sentence: write it in lower case"),
 ]
 
 

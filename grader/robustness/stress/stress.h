@@ -49,8 +49,6 @@ struct Kernels {
 Kernels linked_kernels(const std::string& name);
 // The tutorial's formulas and the reference's robust ones, in float (digits
 // 24), double (53) or long double (64) (grader/robustness/stress/*_kernels.h).
-Kernels naive_kernels(int digits = 53);
-Kernels robust_kernels(int digits = 53);
 
 struct Options {
     long long trials = 20000;  // per case

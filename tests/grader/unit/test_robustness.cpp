@@ -14,6 +14,7 @@
 #include "grader/children/protocol.h"
 #include "grader/report/report.h"
 #include "grader/robustness/robustness.h"
+#include "grader/robustness/stress/compared_kernels.h"
 
 using namespace rt::grader;
 
