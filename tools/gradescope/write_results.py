@@ -40,7 +40,7 @@ def prepare(submission, student, results):
 
 def compile_error(log, results):
     lines = [line for line in Path(log).read_text(encoding="utf-8", errors="replace").splitlines()
-             if not line.startswith(("[", "ninja:", "FAILED:"))]
+             if not line.startswith(("[", "ninja:", "FAILED:")) and not (" -c " in line and " -o " in line)]  # not the command lines
     text = "\n".join(lines[:80])[:8000]
     write(results, "Your files do not compile, so nothing could be graded (0 points). The compiler says:\n\n" + text,
           {"grading_error": {"kind": "compile error", "text": text}})
