@@ -28,6 +28,7 @@ option(RT_BUILD_TESTS "Build the test suite" ON)
 option(RT_SANITIZE "Build everything with AddressSanitizer and UBSan (tools/sanitize.sh)" OFF)
 option(RT_FUZZ "Build the libFuzzer targets in fuzz/ (Clang only; tools/fuzz.sh)" OFF)
 option(RT_BUILD_BENCH "Build the benchmark programs in bench/" ON)
+option(RT_EXERCISE_TESTS "One CTest test per code exercise (grader N): the student preset's tests" OFF)
 
 # Every program says its version (--version) and the grader writes it into its reports.
 add_compile_definitions(RT_VERSION="${PROJECT_VERSION}")
@@ -179,6 +180,20 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/grader/CMakeLists.txt)
 endif()
 
 # ---- tests --------------------------------------------------------------------
+# The student's tests: one per exercise, passing once the exercise does (an
+# IDE's test explorer shows them turning green one by one).
+if(RT_EXERCISE_TESTS)
+  enable_testing()
+  foreach(exercise IN ITEMS "2 Sphere::intersect" "4 Sphere::get_normal" "5 diffuse_shader" "7 Plane::intersect"
+                            "8 Box::get_normal" "9 reflected_direction" "10 reflection_shader")
+    separate_arguments(parts UNIX_COMMAND "${exercise}")
+    list(GET parts 0 number)
+    list(GET parts 1 function)
+    add_test(NAME "exercise ${number}: ${function}" COMMAND grader ${number} --output ${CMAKE_BINARY_DIR}/grader-output)
+    set_tests_properties("exercise ${number}: ${function}" PROPERTIES LABELS exercises)
+  endforeach()
+endif()
+
 if(RT_BUILD_TESTS)
   enable_testing()
   if(RT_HAVE_REFERENCE)

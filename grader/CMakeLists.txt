@@ -48,7 +48,7 @@ add_library(grader_core OBJECT
   checks/ex10_reflection_shader.cpp
   images/image_compare.cpp images/references.cpp images/sha256.cpp
   messages/catalogue.cpp messages/messages.cpp
-  report/report.cpp report/report_files.cpp
+  report/report.cpp report/report_files.cpp report/index_page.cpp
   robustness/robustness.cpp robustness/lesson.cpp)
 # rt_stress: the numerical stress cases of grader --robustness (the judge
 # only reads their names and verdicts; the cases run in a worker).

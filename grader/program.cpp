@@ -16,6 +16,7 @@
 #include "grader/options.h"
 #include "grader/children/process.h"
 #include "grader/images/references.h"
+#include "grader/report/index_page.h"
 #include "grader/report/report.h"
 #include "grader/scoring.h"
 #include "grader/robustness/robustness.h"
@@ -142,6 +143,12 @@ int grade_and_report(const Options& o, const char* argv0, bool teacher) {
             return 2;
         }
         print_report(stdout, report, {cli::use_colour(stdout), o.verbose});
+        try {
+            const std::string page = write_index_page(settings.output, report);
+            std::printf("%s\n", tr("ui.page.written", {{"path", page}}).c_str());
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
+        }
         // What the exit status says (GitHub Classroom scores each exercise by
         // it): every check that counts passes; one that waits for another
         // exercise, left out of the score, does not fail this one.

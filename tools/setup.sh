@@ -48,11 +48,13 @@ else
 fi
 
 # ---- configure, build, render -------------------------------------------------
+# The student preset (CMakePresets.json): render, the grader and the exercise
+# tests, nothing of the developers' (their build is the README's second command).
 generator=""
 if [ ! -f build/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then generator="-G Ninja"; fi
 # shellcheck disable=SC2086  # $generator is empty or two words
-cmake -S . -B build $generator -DCMAKE_BUILD_TYPE=Release
-cmake --build build --parallel
+cmake --preset student $generator
+cmake --build --preset student --parallel
 if [ -x build/bin/render-reference ]; then
     build/bin/render-reference main -o build/main.png
 else  # a student edition: no teacher's code, but the teacher's pictures
@@ -61,4 +63,5 @@ fi
 say ""
 say "setup: done. build/main.png shows the picture you will be able to render yourself."
 say "       Your own code renders with: build/bin/render main   (black until you solve the exercises)"
-say "       Run the tests with:         cmake --build build && ctest --test-dir build --output-on-failure --parallel 4"
+say "       Check exercise 2 with:      build/bin/grader 2      (all exercises as tests: ctest --preset student)"
+say "       The developers' test suite: cmake --preset dev && cmake --build --preset dev && ctest --preset dev"

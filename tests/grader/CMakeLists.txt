@@ -252,6 +252,21 @@ if(validate AND UNIX)
     PROPERTIES LABELS "grader;class" TIMEOUT 1200)
 endif()
 
+# ---- grader-output/index.html, in a real browser ---------------------------------------------
+if(validate)
+  foreach(case IN ITEMS "reference;grader-reference;;passed" "wrong;grader;--worker $<TARGET_FILE:worker-mutant-ex05_wrong_sign>;failed")
+    list(GET case 0 name)
+    list(GET case 1 program)
+    list(GET case 2 worker)
+    list(GET case 3 expect)
+    file(MAKE_DIRECTORY ${work}/index_${name})
+    add_test(NAME "grader cli: grader-output/index.html (${name}), in Chromium"
+      COMMAND ${CMAKE_COMMAND} -E chdir ${work}/index_${name} sh -c
+        "'$<TARGET_FILE:${program}>' ${worker} --output out > /dev/null; ${Python3_EXECUTABLE} '${CMAKE_CURRENT_SOURCE_DIR}/check_index_page.py' out --expect ${expect} --screenshot index.png")
+    set_tests_properties("grader cli: grader-output/index.html (${name}), in Chromium" PROPERTIES LABELS "grader;cli")
+  endforeach()
+endif()
+
 # ---- GitHub Classroom (tools/make-classroom-workflow) ---------------------------------------
 if(validate)
   add_test(NAME "grader class: the Classroom workflow is valid and its steps score a correct and a wrong submission"

@@ -76,7 +76,8 @@ def make(out, count, only=None):
         folder = out / name
         shutil.rmtree(folder, ignore_errors=True)
         folder.mkdir()
-        base = {"stubs": REPO / "student", "tutorial": REPO / "reference" / "tutorial"}.get(source, REPO / "reference")
+        # The stubs from the pristine copy: student/ may hold a student's work.
+        base = {"stubs": GRADER_TESTS / "stubs", "tutorial": REPO / "reference" / "tutorial"}.get(source, REPO / "reference")
         for file in FILES:
             shutil.copyfile(base / file, folder / file)
         if source == "compile_error":
