@@ -9,6 +9,10 @@
 #include "grader/report/utf8.h"
 #include "grader/scoring.h"
 
+#ifndef RT_VERSION
+#define RT_VERSION "?"
+#endif
+
 namespace fs = std::filesystem;
 
 namespace rt::grader {
@@ -68,7 +72,7 @@ std::string write_index_page(const std::string& folder, const GradingReport& rep
         << "<h1>" << html(tr("ui.page.title")) << "</h1>\n<p>"
         << html(report.all_passed() ? tr("ui.summary.all_passed") : tr("ui.summary.not_all")) << " "
         << html(tr("ui.seed", {{"seed", std::to_string(report.seed)}})) << "</p>\n<p>"
-        << html(tr("ui.page.size")) << "</p>\n<table><tr><th>" << html(tr("ui.column.exercise")) << "</th><th>"
+        << html(tr("ui.page.size")) << " (grader " << RT_VERSION << ")</p>\n<table><tr><th>" << html(tr("ui.column.exercise")) << "</th><th>"
         << html(tr("ui.page.points")) << "</th></tr>\n";
     for (const ExerciseResult& e : report.exercises)
         out << "<tr><td><a href=\"#ex" << e.exercise->number << "\">" << e.exercise->number << " "
