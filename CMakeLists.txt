@@ -157,7 +157,7 @@ add_library(rt_scenes OBJECT ${RT_SCENE_SOURCES})
 target_link_libraries(rt_scenes PUBLIC rt_core)
 
 # ---- command-line helpers shared by the programs ------------------------------
-add_library(rt_cli STATIC tools/cli/args.cpp tools/render/render_args.cpp tools/cli/terminal.cpp)
+add_library(rt_cli STATIC tools/cli/args.cpp tools/cli/open_file.cpp tools/render/render_args.cpp tools/cli/terminal.cpp)
 target_link_libraries(rt_cli PUBLIC rt_core)
 
 # ---- programs -----------------------------------------------------------------

@@ -80,6 +80,7 @@ Options parse_options(int argc, char** argv, bool teacher) {
         };
         if (a == "-h" || a == "--help") o.help = true;
         else if (a == "--version") o.version = true;
+        else if (a == "--open") o.open = true;
         else if (a == "--list") o.list = true;
         else if (a == "-v" || a == "--verbose") o.verbose = true;
         else if (a == "--robustness") o.robustness = true;

@@ -15,6 +15,7 @@ struct Options {
     bool list = false;
     bool help = false;
     bool version = false;
+    bool open = false;  // --open: show grader-output/index.html with the system's viewer
     bool verbose = false;
     bool regenerate = false;  // grader-reference only
     bool robustness = false;  // the stress cases' lesson (grader --robustness)

@@ -21,6 +21,7 @@
 #include "grader/scoring.h"
 #include "grader/robustness/robustness.h"
 #include "grader/worker/worker_process.h"
+#include "tools/cli/open_file.h"
 #include "tools/cli/terminal.h"
 
 #ifndef RT_VERSION
@@ -146,6 +147,7 @@ int grade_and_report(const Options& o, const char* argv0, bool teacher) {
         try {
             const std::string page = write_index_page(settings.output, report);
             std::printf("%s\n", tr("ui.page.written", {{"path", page}}).c_str());
+            if (o.open) cli::open_with_viewer(page);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "%s\n", tr("ui.error", {{"text", e.what()}}).c_str());
         }

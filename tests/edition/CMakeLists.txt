@@ -23,6 +23,8 @@ rt_edition_test("grader --list" grader 0 "2  Sphere::intersect" ARGS --list)
 rt_edition_test("render --version" render 0 "^render [0-9]+[.][0-9]+" ARGS --version)
 rt_edition_test("render example1 with the stubs" render 0 "wrote stubs-example1.png" CREATES stubs-example1.png
   ARGS example1 -o stubs-example1.png)
+rt_edition_test("render --open writes the picture, viewer or not" render 0 "wrote open-example1.png"
+  CREATES open-example1.png ARGS example1 --open -o open-example1.png)
 rt_edition_test("render --compare names the teacher's picture" render 0 "teacher's picture"
   CREATES compare-main.png ARGS main --compare -o compare-main.png)
 

@@ -21,6 +21,7 @@
 #include "core/renderer.h"
 #include "core/scene_registry.h"
 #include "tools/cli/args.h"
+#include "tools/cli/open_file.h"
 #include "tools/render/render_args.h"
 #include "tools/cli/terminal.h"
 
@@ -50,6 +51,7 @@ void usage(std::ostream& out, const char* program) {
         << "  --offset X,Y,Z         then move the whole scene by (X, Y, Z)\n"
         << "  --count N              object count of generated scenes (`random`)\n"
         << "  --seed S               random seed of generated scenes and of --spp (default 1)\n"
+        << "  --open                 show the picture with the system's viewer when it is written\n"
         << "  --compare              write yours | the teacher's picture | where they differ,\n"
         << "                         side by side, and count the pixels that differ\n"
         << "  -h, --help             show this help\n"
@@ -188,6 +190,8 @@ int run(const Options& o, const char* program) {
         rt::write_png(output, image);
         std::printf("%s: wrote %s (%d x %d) in %.3f s\n", program, output.c_str(), width, height, seconds);
     }
+    if (o.open && !rt::cli::open_with_viewer(output))
+        std::fprintf(stderr, "note: no picture viewer could be started; open %s yourself\n", output.c_str());
     if (stats.nan_pixels > 0) {
         std::fprintf(stderr,
                      "warning: %lld pixels came out as NaN (not a number) and are drawn magenta: some function\n"

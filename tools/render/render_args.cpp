@@ -25,6 +25,7 @@ RenderArgs parse_render_args(const std::vector<std::string>& args) {
         else if (a == "--spp") o.samples_per_pixel = int(parse_integer(a, value(), 1, 65536));
         else if (a == "--brute-force") o.brute_force = true;
         else if (a == "--compare") o.compare = true;
+        else if (a == "--open") o.open = true;
         else if (a == "--scale") o.scale = parse_number(a, value());
         else if (a == "--offset") o.offset = parse_vector(a, value());
         else if (a == "--count") o.params.count = parse_integer(a, value(), 1, 10'000'000);

@@ -19,6 +19,7 @@ struct RenderArgs {
     int samples_per_pixel = 1;  // --spp
     bool brute_force = false;   // --brute-force: the benchmarks' plain search
     bool compare = false;       // --compare: beside the teacher's picture of the scene
+    bool open = false;          // --open: show the picture with the system's viewer
     double scale = 1.0;
     Vec3 offset{0.0, 0.0, 0.0};
     SceneParams params;
