@@ -35,6 +35,10 @@ add_library(grader_shared OBJECT
   worker/wire.cpp worker/render_answer.cpp)
 target_link_libraries(grader_shared PUBLIC rt_stress rt_core)
 
+# A package's extra checks (grader/checks/extra/: hidden checks that only the
+# teacher's package carries, never a student edition), compiled in where present.
+file(GLOB RT_EXTRA_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/checks/extra/*.cpp)
+
 # The grading run as a pipeline: plan (options, exercises) -> run
 # (children/, worker/) -> judge (checks/, images/, grading, scoring) ->
 # report (report/, messages/); robustness/ is the lesson beside it.
@@ -49,7 +53,8 @@ add_library(grader_core OBJECT
   images/image_compare.cpp images/references.cpp images/sha256.cpp
   messages/catalogue.cpp messages/messages.cpp
   report/report.cpp report/report_files.cpp report/index_page.cpp
-  robustness/robustness.cpp robustness/lesson.cpp)
+  robustness/robustness.cpp robustness/lesson.cpp
+  ${RT_EXTRA_CHECKS})
 # rt_stress: the numerical stress cases of grader --robustness (the judge
 # only reads their names and verdicts; the cases run in a worker).
 target_link_libraries(grader_core PUBLIC grader_shared rt_stress rt_core rt_cli doctest::doctest nlohmann_json::nlohmann_json)

@@ -124,6 +124,7 @@ PointsPolicy read_points(const std::string& path) {
     };
     visibility("checks", policy.checks_visibility);
     visibility("pictures", policy.pictures_visibility);
+    visibility("extra", policy.extra_visibility);
     return policy;
 }
 

@@ -40,6 +40,7 @@ struct PointsPolicy {
     std::optional<std::uint64_t> seed;
     std::string checks_visibility = "visible";    // Gradescope: visible, after_due_date, after_published, hidden
     std::string pictures_visibility = "visible";
+    std::string extra_visibility = "hidden";  // the package's extra checks (exNN.extra.*)
     ExercisePoints of(int exercise) const;
 };
 // Throws std::runtime_error with a message for the teacher (the file and what is wrong).

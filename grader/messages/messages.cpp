@@ -16,16 +16,26 @@ bool starts_with_de(std::string_view text) {
            (text.size() == 2 || text[2] == '_' || text[2] == '-' || text[2] == '.');
 }
 
+std::vector<CatalogueEntry>& registered() {
+    static std::vector<CatalogueEntry> entries;
+    return entries;
+}
+
 const std::unordered_map<std::string_view, const CatalogueEntry*>& index() {
     static const auto map = [] {
         std::unordered_map<std::string_view, const CatalogueEntry*> m;
         for (const CatalogueEntry& entry : catalogue()) m.emplace(entry.key, &entry);
+        for (const CatalogueEntry& entry : registered()) m.emplace(entry.key, &entry);
         return m;
     }();
     return map;
 }
 
 }  // namespace
+
+MessageRegistration::MessageRegistration(std::initializer_list<CatalogueEntry> entries) {
+    registered().insert(registered().end(), entries.begin(), entries.end());
+}
 
 Language language_from_environment() {
     for (const char* name : {"LC_ALL", "LC_MESSAGES", "LANG"}) {

@@ -44,6 +44,14 @@ struct CatalogueEntry {
 };
 const std::vector<CatalogueEntry>& catalogue();
 
+// More entries, from a file of checks that the catalogue does not know (a
+// package's extra checks, grader/checks/extra/): a static object there
+// registers its words before main. The entries' texts must outlive the program
+// (string literals).
+struct MessageRegistration {
+    explicit MessageRegistration(std::initializer_list<CatalogueEntry> entries);
+};
+
 // "1204" -> "1 204": long numbers in messages are easier to read in groups.
 std::string group_digits(long long number);
 

@@ -81,6 +81,13 @@ std::string test_name(const ExerciseResult& e, const CheckResult& c) {
     return tr("ui.test_name", {{"number", std::to_string(e.exercise->number)}, {"title", c.title}});
 }
 
+// A package's extra checks (their ids say so: exNN.extra.*) are hidden unless
+// the points file says otherwise.
+std::string visibility_of(const CheckResult& c) {
+    if (c.id.find(".extra.") != std::string::npos) return points_policy().extra_visibility;
+    return c.image ? points_policy().pictures_visibility : points_policy().checks_visibility;
+}
+
 std::string check_output(const CheckResult& c) {
     std::string text = c.message;
     // A passing check's printed lines are shown too (a failing one has them in its message).
@@ -172,7 +179,7 @@ void write_gradescope_json(const std::string& path, const GradingReport* report,
                     {"status", c.outcome == Outcome::passed && !e.not_implemented ? "passed" : "failed"},
                     {"output", safe(check_output(c))},
                     {"tags", {std::string(e.exercise->id)}},
-                    {"visibility", c.image ? points_policy().pictures_visibility : points_policy().checks_visibility},
+                    {"visibility", visibility_of(c)},
                     {"extra_data",
                      {{"check", c.id},
                       {"outcome", std::string(outcome_name(c.outcome))},

@@ -10,7 +10,8 @@ cd "$(dirname "$0")/../.."
 work=${1:-$(mktemp -d)}
 edition="$work/edition"
 tools/make-student-edition "$edition" --force
-for gone in reference exercises/en/solutions exercises/de/solutions tests/grader/mutants bench fuzz; do
+for gone in reference exercises/en/solutions exercises/de/solutions tests/grader/mutants bench fuzz grader/checks/extra \
+        grader/robustness/stress/naive_kernels.h grader/robustness/stress/robust_kernels.h; do
     [ ! -e "$edition/$gone" ] || { echo "edition: $gone must not be in the student edition" >&2; exit 1; }
 done
 score() { python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['score'])" "$1"; }

@@ -77,7 +77,7 @@ if(Python3_Interpreter_FOUND)
   set(validate "${Python3_EXECUTABLE}|${CMAKE_CURRENT_SOURCE_DIR}/check_report_files.py")
 endif()
 grader_run("every exercise passes" reference grader-reference 0 all_pass SCORE 70 VALIDATE "${validate}"
-  REGEX "Sphere::intersect +13/13 +1/1 +passed")
+  REGEX "Sphere::intersect +14/14 +1/1 +passed")
 grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
   REGEX "Alle hier geprüften Aufgaben sind bestanden")
 
@@ -94,7 +94,7 @@ endif()
 rt_add_worker(worker-stubs grader_pristine_stubs)
 set_target_properties(worker-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
 grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs SCORE 0 VALIDATE "${validate}"
-  REGEX "2 Sphere::intersect +[0-9]+/13 +0/1 +not implemented yet")
+  REGEX "2 Sphere::intersect +[0-9]+/14 +0/1 +not implemented yet")
 
 # ---- fixtures -----------------------------------------------------------------------------
 # grader_fixture(KIND NAME FILE ...): KIND mutant (fails at EXERCISE with HINT),
@@ -342,7 +342,7 @@ grader_robustness("the tutorial's formulas in German" worker-naive 0
   "an deiner Note ändert sie nichts.*anfällig +eine kleine Kugel weit weg.*Warum:.*Der robuste Weg:.*Schatten und Spiegel.*Kurz: [0-9]+ von [0-9]+ Fällen"
   ARGS --lang de)
 grader_robustness("results.json: the grade unchanged, the lesson worth 0 points" worker-naive 0
-  "Sphere::intersect +13/13 +1/1 +passed.*How robust are your formulas"
+  "Sphere::intersect +14/14 +1/1 +passed.*How robust are your formulas"
   JSON SCORE 70 FRAGILE yes)
 grader_robustness("results.json of the reference: nothing fragile" grader-reference 0 "How robust" ARGS 2 8
   JSON SCORE 20 FRAGILE no)
@@ -375,7 +375,7 @@ grader_cli("version" grader 0 "^grader [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version
 grader_cli("teacher version" grader-reference 0 "^grader-reference [0-9]+[.][0-9]+" ARGS --version)
 grader_cli("teacher help" grader-reference 0 "--regenerate" ARGS --help)
 grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*Exercises 1, 3, 6 are theory" ARGS --list)
-grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +13/13 +1/1 +passed\n\n" ARGS ex02)
+grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +14/14 +1/1 +passed\n\n" ARGS ex02)
 grader_cli("several exercises" grader-reference 0
   "\n +2 Sphere::intersect[^\n]*\n +5 diffuse_shader[^\n]*\n +7 Plane::intersect[^\n]*passed\n\n" ARGS 2 5 7)
 grader_cli("theory exercise" grader 2 "exercise 3 is a theory exercise" ARGS 3)
@@ -385,6 +385,13 @@ grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
 grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)
 grader_cli("bad language" grader 2 "--lang expects en or de" ARGS --lang fr)
 grader_cli("regenerate is for teachers" grader 2 "unknown option '--regenerate'" ARGS --regenerate)
+# The extra (hidden) checks of grader/checks/extra run in the master, and results.json hides them.
+if(validate)
+  add_test(NAME "grader cli: an extra check runs, and results.json hides it"
+    COMMAND ${CMAKE_COMMAND} -E chdir ${work}/cli sh -c
+      "'$<TARGET_FILE:grader-reference>' 2 --json extra.json > /dev/null && ${Python3_EXECUTABLE} '${CMAKE_CURRENT_SOURCE_DIR}/check_extra_hidden.py' extra.json")
+  set_tests_properties("grader cli: an extra check runs, and results.json hides it" PROPERTIES LABELS "grader;cli")
+endif()
 grader_run("a teacher's points file: 15 for exercise 2, exercise 9 not counted" reference grader-reference 0 all_pass
   SCORE 65 VALIDATE "${validate}" REGEX "seed 42" ARGS --points ${CMAKE_CURRENT_SOURCE_DIR}/points_test.json)
 grader_cli("a points file with a theory exercise" grader 2 "points_bad.json: .3. is not a code exercise"
