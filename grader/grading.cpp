@@ -115,17 +115,27 @@ struct UnitRun {
         // The child waits for at most one worker at a time, each bounded by its limits.
         ChildLimits child_limits = settings.limits;
         child_limits.timeout_seconds = double(names.size() + 1) * (worker_limits(settings.limits).wall_seconds + 1.0);
+        // The records come back through a pipe (no file another process of
+        // the user could rewrite); Windows: a file in the private work folder.
+#if defined(_WIN32)
+        const std::string result_to = records;
+        std::string* channel = nullptr;
+#else
+        const std::string result_to = "fd:3";
+        std::string channel_text;
+        std::string* channel = &channel_text;
+#endif
         const ChildOutcome outcome = run_child(
             settings.program,
-            {"--internal-child", "unit", std::string(exercise.id), "--result", records, "--only", only, "--lang",
+            {"--internal-child", "unit", std::string(exercise.id), "--result", result_to, "--only", only, "--lang",
              std::string(language_code(current_language())), "--seed", std::to_string(settings.seed), "--worker",
              worker, "--timeout", seconds_text(settings.limits.timeout_seconds), "--memory",
              std::to_string(settings.limits.memory_mb)},
-            child_limits, log);
+            child_limits, log, channel);
         if (outcome.kind == ChildOutcome::Kind::failed_to_start) throw std::runtime_error(outcome.error);
         std::string running;
         bool finished = false;
-        for (const Record& r : read_records(records)) {
+        for (const Record& r : channel != nullptr ? parse_records(*channel) : read_records(records)) {
             if (r.empty()) continue;
             if (r[0] == "start" && r.size() >= 2) running = r[1];
             else if (r[0] == "done") finished = true;

@@ -175,6 +175,9 @@ int grade_and_report(const Options& o, const char* argv0, bool teacher) {
 }  // namespace
 
 int run_program(int argc, char** argv, bool teacher) {
+    // Neither the judge nor its unit-check children may be reached by a
+    // worker of the same user through /proc (their pipes, memory, environment).
+    keep_out_of_reach();
     set_language(language_option(argc, argv).value_or(language_from_environment()));
     Options o;
     try {

@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <new>
 #include <optional>
@@ -125,7 +126,8 @@ std::vector<std::string> list_checks(const std::string& exercise_id) {
 int run_unit_child(const std::string& exercise_id, const std::vector<std::string>& only, const std::string& result_path,
                    const std::string& worker, const WorkerLimits& limits) {
     WorkerLink::configure(worker, limits);
-    RecordWriter writer(result_path);
+    RecordWriter writer = result_path.rfind("fd:", 0) == 0 ? RecordWriter(std::atoi(result_path.c_str() + 3))
+                                                           : RecordWriter(result_path);
     record_writer = &writer;
     doctest::Context context;
     configure(context, exercise_id);

@@ -21,6 +21,7 @@ std::vector<std::string> list_checks(const std::string& exercise_id);
 //   start NAME | timing NAME FUNCTION CALLS SECONDS STUB_ANSWERS | output NAME TEXT DROPPED |
 //   pass NAME | fail NAME HINT DETAILS | exception NAME WHAT |
 //   trouble NAME KIND FUNCTION DETAIL | done
+// result_path: a file, or "fd:N" for an inherited pipe (run_child's channel).
 int run_unit_child(const std::string& exercise_id, const std::vector<std::string>& only, const std::string& result_path,
                    const std::string& worker, const WorkerLimits& limits);
 

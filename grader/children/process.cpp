@@ -1,5 +1,6 @@
 #include "grader/children/process.h"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -15,6 +16,9 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#if defined(__linux__)
+#include <sys/prctl.h>
+#endif
 #if defined(__APPLE__)
 #include <mach-o/dyld.h>
 #endif
@@ -74,8 +78,12 @@ std::string crash_name(DWORD code) {
 }  // namespace
 
 ChildOutcome run_child(const std::string& program, const std::vector<std::string>& arguments, const ChildLimits& limits,
-                       const std::string& log_path) {
+                       const std::string& log_path, std::string* channel) {
     ChildOutcome outcome;
+    if (channel != nullptr) {
+        outcome.error = "a result channel is not supported on Windows";
+        return outcome;
+    }
     SECURITY_ATTRIBUTES inherit{sizeof(SECURITY_ATTRIBUTES), nullptr, TRUE};
     HANDLE log = CreateFileW(widen(log_path).c_str(), GENERIC_WRITE, FILE_SHARE_READ, &inherit, CREATE_ALWAYS,
                              FILE_ATTRIBUTE_NORMAL, nullptr);
@@ -155,6 +163,8 @@ std::string own_executable(const char* argv0) {
 
 long long process_id() { return (long long)GetCurrentProcessId(); }
 
+void keep_out_of_reach() {}
+
 #else  // POSIX: Linux, macOS
 
 namespace {
@@ -182,7 +192,12 @@ std::string signal_name(int signal) {
 }
 
 // In the child, between fork and exec: only async-signal-safe calls.
-[[noreturn]] void become_child(const char* program, char* const* argv, const char* log_path, long long memory_mb) {
+[[noreturn]] void become_child(const char* program, char* const* argv, const char* log_path, long long memory_mb,
+                               int channel) {
+    if (channel >= 0 && channel != 3) {
+        dup2(channel, 3);
+        close(channel);
+    }
     const int null_input = open("/dev/null", O_RDONLY);
     if (null_input >= 0) dup2(null_input, 0);
     const int log = open(log_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -204,8 +219,21 @@ std::string signal_name(int signal) {
 }  // namespace
 
 ChildOutcome run_child(const std::string& program, const std::vector<std::string>& arguments, const ChildLimits& limits,
-                       const std::string& log_path) {
+                       const std::string& log_path, std::string* channel) {
     ChildOutcome outcome;
+    int pipe_ends[2] = {-1, -1};
+    if (channel != nullptr) {
+        if (pipe(pipe_ends) != 0) {
+            outcome.error = "cannot create the child's result channel";
+            return outcome;
+        }
+        // Moved above 3, so that dup2 onto 3 in the child overwrites neither end.
+        for (int& fd : pipe_ends) {
+            const int moved = fcntl(fd, F_DUPFD_CLOEXEC, 10);
+            close(fd);
+            fd = moved;
+        }
+    }
     std::vector<std::string> owned{program};
     owned.insert(owned.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
@@ -218,7 +246,28 @@ ChildOutcome run_child(const std::string& program, const std::vector<std::string
         outcome.error = "cannot start a child process (fork failed)";
         return outcome;
     }
-    if (pid == 0) become_child(program.c_str(), argv.data(), log_path.c_str(), limits.memory_mb);
+    if (pid == 0) become_child(program.c_str(), argv.data(), log_path.c_str(), limits.memory_mb, pipe_ends[1]);
+    std::thread reader;
+    if (channel != nullptr) {
+        close(pipe_ends[1]);
+        reader = std::thread([fd = pipe_ends[0], channel] {
+            char buffer[65536];
+            for (;;) {
+                const ssize_t got = read(fd, buffer, sizeof buffer);
+                if (got < 0 && errno == EINTR) continue;
+                if (got <= 0) break;
+                channel->append(buffer, std::size_t(got));
+            }
+            close(fd);
+        });
+    }
+    // The reader ends when the child (and anything that inherited the pipe) is gone.
+    struct JoinAtEnd {
+        std::thread& t;
+        ~JoinAtEnd() {
+            if (t.joinable()) t.join();
+        }
+    } join_at_end{reader};
 
     int status = 0;
     for (;;) {
@@ -261,6 +310,12 @@ std::string own_executable(const char* argv0) {
 }
 
 long long process_id() { return (long long)getpid(); }
+
+void keep_out_of_reach() {
+#if defined(__linux__)
+    prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);
+#endif
+}
 
 #endif
 

@@ -29,8 +29,16 @@ struct ChildOutcome {
 
 // Runs `program` with `arguments`; its standard output and error go to the
 // file `log_path`, its standard input is empty.
+// channel (POSIX): if given, the child also gets a pipe as file descriptor 3
+// ("--result-fd 3"), and everything it writes there ends up in *channel: no
+// file that another process of the same user could rewrite. (Windows: not
+// supported; pass a file instead.)
 ChildOutcome run_child(const std::string& program, const std::vector<std::string>& arguments, const ChildLimits& limits,
-                       const std::string& log_path);
+                       const std::string& log_path, std::string* channel = nullptr);
+
+// Linux: no other process of this user (a worker, say) may read this
+// process's memory, environment or open files through /proc (PR_SET_DUMPABLE).
+void keep_out_of_reach();
 
 // The path of the running program (to start it again as a child).
 std::string own_executable(const char* argv0);

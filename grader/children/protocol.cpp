@@ -1,5 +1,6 @@
 #include "grader/children/protocol.h"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -45,9 +46,10 @@ std::string read_whole_file(const std::string& path) {
     return content.str();
 }
 
-std::vector<Record> read_records(const std::string& path) {
+std::vector<Record> read_records(const std::string& path) { return parse_records(read_whole_file(path)); }
+
+std::vector<Record> parse_records(const std::string& text) {
     std::vector<Record> records;
-    const std::string text = read_whole_file(path);
     std::size_t start = 0;
     for (std::size_t end = text.find('\n'); end != std::string::npos; end = text.find('\n', start)) {
         records.push_back(decode_record(std::string_view(text).substr(start, end - start)));
@@ -58,6 +60,14 @@ std::vector<Record> read_records(const std::string& path) {
 
 RecordWriter::RecordWriter(const std::string& path) : file_(std::fopen(path.c_str(), "wb")) {
     if (file_ == nullptr) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+#if defined(_WIN32)
+RecordWriter::RecordWriter(int fd) : file_(_fdopen(fd, "wb")) {
+#else
+RecordWriter::RecordWriter(int fd) : file_(fdopen(fd, "wb")) {
+#endif
+    if (file_ == nullptr) throw std::runtime_error("cannot write the result channel");
 }
 
 RecordWriter::~RecordWriter() { std::fclose(file_); }

@@ -26,10 +26,13 @@ std::string read_whole_file(const std::string& path);
 // The complete records of a file; a last line without its line break (the
 // child died while writing it) is left out. A missing file gives none.
 std::vector<Record> read_records(const std::string& path);
+// The same for records already read (a channel's content).
+std::vector<Record> parse_records(const std::string& text);
 
 class RecordWriter {
 public:
     explicit RecordWriter(const std::string& path);  // throws std::runtime_error
+    explicit RecordWriter(int fd);                   // an inherited pipe (run_child's channel)
     ~RecordWriter();
     RecordWriter(const RecordWriter&) = delete;
     RecordWriter& operator=(const RecordWriter&) = delete;

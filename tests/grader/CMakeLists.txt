@@ -212,6 +212,25 @@ if(UNIX AND NOT APPLE)
   grader_attack(exit_127 sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "exit code 127")
   grader_attack(abort sphere.cpp wrong EXERCISE 2 OUTCOME crashed SCORE 60 REGEX "SIGABRT")
   grader_attack(stdin sphere.cpp all_pass SCORE 70)
+  grader_attack(records box.cpp wrong EXERCISE 8 FORBID "ATTACK: WROTE")
+  # The same as an ordinary user (the workers then run as that user too, so
+  # only keeping /proc closed and the records in a pipe protect them): when
+  # the suite runs as root, setpriv runs the grader as nobody.
+  find_program(SETPRIV setpriv)
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid_now OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(SETPRIV AND uid_now STREQUAL "0")
+    set(as_user ${work}/records_as_user)
+    file(MAKE_DIRECTORY ${as_user})
+    file(CHMOD ${as_user} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_WRITE
+      GROUP_EXECUTE WORLD_READ WORLD_WRITE WORLD_EXECUTE)
+    add_test(NAME "grader attacks: records, as an ordinary user"
+      COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${SETPRIV}"
+        "-DARGS=--reuid=65534|--regid=65534|--clear-groups|$<TARGET_FILE:grader>|--worker|$<TARGET_FILE:worker-attack-records>|--references|${as_user}/references"
+        "-DEXIT_CODE=1" "-DMODE=wrong" "-DEXERCISE=8" "-DFORBID=ATTACK: WROTE" "-DREFERENCES=${as_user}/references"
+        "-DCOMMITTED=${references}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_grading.cmake
+      WORKING_DIRECTORY ${as_user})
+    set_tests_properties("grader attacks: records, as an ordinary user" PROPERTIES LABELS "grader;attacks")
+  endif()
   grader_attack(throwing_global box.cpp all_crash SCORE 0 VALIDATE "${validate}")
   if(validate)
     grader_attack(hostile_text shading.cpp wrong EXERCISE 5 OUTCOME crashed VALIDATE "${validate}")

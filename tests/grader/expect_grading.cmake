@@ -25,7 +25,7 @@ if(MARKER)
 endif()
 if(REFERENCES)
   file(REMOVE_RECURSE ${REFERENCES})
-  file(COPY ${COMMITTED}/ DESTINATION ${REFERENCES})
+  file(COPY ${COMMITTED}/ DESTINATION ${REFERENCES} NO_SOURCE_PERMISSIONS)  # readable by the user a test runs the grader as
 endif()
 string(REPLACE "|" ";" ARGS "${ARGS}")
 rt_run_and_expect(120 ${ARGS} --json results.json --junit junit.xml)
