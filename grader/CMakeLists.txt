@@ -44,7 +44,7 @@ file(GLOB RT_EXTRA_CHECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/checks/e
 # report (report/, messages/); robustness/ is the lesson beside it.
 add_library(grader_core OBJECT
   options.cpp program.cpp exercises.cpp grading.cpp scoring.cpp teacher.cpp doctest_main.cpp
-  children/child.cpp children/child_support.cpp children/process.cpp
+  children/child.cpp children/child_support.cpp children/process.cpp children/process_names.cpp
   worker/link.cpp worker/worker_process_posix.cpp worker/worker_process_windows.cpp
   checks/check_support.cpp
   checks/ex02_sphere_intersect.cpp checks/ex04_sphere_normal.cpp checks/ex05_diffuse_shader.cpp

@@ -1,5 +1,7 @@
 #include "grader/children/process.h"
 
+#include "grader/children/process_names.h"
+
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
@@ -38,42 +40,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 namespace {
 
-std::wstring widen(const std::string& text) {
-    if (text.empty()) return {};
-    const int size = MultiByteToWideChar(CP_UTF8, 0, text.data(), int(text.size()), nullptr, 0);
-    std::wstring wide(std::size_t(size), L'\0');
-    MultiByteToWideChar(CP_UTF8, 0, text.data(), int(text.size()), wide.data(), size);
-    return wide;
-}
-
-// Quoting for CommandLineToArgvW, which the C runtime uses to split the line.
-void append_quoted(std::wstring& line, const std::wstring& argument) {
-    line += L'"';
-    std::size_t backslashes = 0;
-    for (wchar_t c : argument) {
-        if (c == L'\\') {
-            ++backslashes;
-            continue;
-        }
-        line.append(c == L'"' ? 2 * backslashes + 1 : backslashes, L'\\');
-        backslashes = 0;
-        line += c;
-    }
-    line.append(2 * backslashes, L'\\');
-    line += L'"';
-}
-
-std::string crash_name(DWORD code) {
-    switch (code) {
-        case 0xC0000005: return "STATUS_ACCESS_VIOLATION";
-        case 0xC00000FD: return "STATUS_STACK_OVERFLOW";
-        case 0xC0000094: return "STATUS_INTEGER_DIVIDE_BY_ZERO";
-        case 0xC000001D: return "STATUS_ILLEGAL_INSTRUCTION";
-        case 0xC0000409: return "STATUS_STACK_BUFFER_OVERRUN";
-        case 0xC0000017: return "STATUS_NO_MEMORY";
-        default: return "";
-    }
-}
+std::string crash_name(DWORD code) { return windows_exception_name(code); }
 
 }  // namespace
 
@@ -176,20 +143,6 @@ void wait_a_little(double elapsed) {
     std::this_thread::sleep_for(std::chrono::duration<double>(step));
 }
 
-std::string signal_name(int signal) {
-    switch (signal) {
-        case SIGSEGV: return "SIGSEGV";
-        case SIGBUS: return "SIGBUS";
-        case SIGFPE: return "SIGFPE";
-        case SIGILL: return "SIGILL";
-        case SIGABRT: return "SIGABRT";
-        case SIGKILL: return "SIGKILL";
-        case SIGTERM: return "SIGTERM";
-        case SIGXCPU: return "SIGXCPU";
-        case SIGTRAP: return "SIGTRAP";
-        default: return "signal " + std::to_string(signal);
-    }
-}
 
 // In the child, between fork and exec: only async-signal-safe calls.
 [[noreturn]] void become_child(const char* program, char* const* argv, const char* log_path, long long memory_mb,

@@ -1,5 +1,7 @@
 #include "grader/worker/worker_process.h"
 
+#include "grader/children/process_names.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -137,22 +139,6 @@ private:
     std::set<pid_t> live_;
 };
 
-std::string signal_name(int signal) {
-    switch (signal) {
-        case SIGSEGV: return "SIGSEGV";
-        case SIGBUS: return "SIGBUS";
-        case SIGFPE: return "SIGFPE";
-        case SIGILL: return "SIGILL";
-        case SIGABRT: return "SIGABRT";
-        case SIGKILL: return "SIGKILL";
-        case SIGTERM: return "SIGTERM";
-        case SIGXCPU: return "SIGXCPU";
-        case SIGXFSZ: return "SIGXFSZ";
-        case SIGTRAP: return "SIGTRAP";
-        case SIGPIPE: return "SIGPIPE";
-        default: return "signal " + std::to_string(signal);
-    }
-}
 
 // Moves an fd to 10 or above, so that the child's dup2 onto 0..4 never
 // overwrites another of its sources.

@@ -1,5 +1,7 @@
 #include "grader/worker/worker_process.h"
 
+#include "grader/children/process_names.h"
+
 // The Windows side of worker_process.h (worker_process_posix.cpp is the
 // other; each file is empty elsewhere): CreateProcess
 // with three anonymous pipes whose handles the worker inherits (it is told
@@ -26,41 +28,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::wstring widen(const std::string& text) {
-    if (text.empty()) return {};
-    const int size = MultiByteToWideChar(CP_UTF8, 0, text.data(), int(text.size()), nullptr, 0);
-    std::wstring wide(std::size_t(size), L'\0');
-    MultiByteToWideChar(CP_UTF8, 0, text.data(), int(text.size()), wide.data(), size);
-    return wide;
-}
-
-// Quoting for CommandLineToArgvW, which the C runtime uses to split the line.
-void append_quoted(std::wstring& line, const std::wstring& argument) {
-    line += L'"';
-    std::size_t backslashes = 0;
-    for (wchar_t c : argument) {
-        if (c == L'\\') {
-            ++backslashes;
-            continue;
-        }
-        line.append(c == L'"' ? 2 * backslashes + 1 : backslashes, L'\\');
-        backslashes = 0;
-        line += c;
-    }
-    line.append(2 * backslashes, L'\\');
-    line += L'"';
-}
-
 std::string exception_name(DWORD code) {
-    switch (code) {
-        case 0xC0000005: return "STATUS_ACCESS_VIOLATION";
-        case 0xC00000FD: return "STATUS_STACK_OVERFLOW";
-        case 0xC0000094: return "STATUS_INTEGER_DIVIDE_BY_ZERO";
-        case 0xC000001D: return "STATUS_ILLEGAL_INSTRUCTION";
-        case 0xC0000409: return "STATUS_STACK_BUFFER_OVERRUN";
-        case 0xC0000017: return "STATUS_NO_MEMORY";
-        default: return "exception code " + std::to_string(code);
-    }
+    const std::string name = windows_exception_name(code);
+    return name.empty() ? "exception code " + std::to_string(code) : name;
 }
 
 void close_quietly(HANDLE& h) {
