@@ -459,11 +459,12 @@ std::optional<double> seconds_per_call(const std::string& worker, const std::str
     if (!timing.started()) return std::nullopt;
     const WorkerEnd end = timing.finish();
     if (end.kind == WorkerEnd::Kind::cpu_time || end.kind == WorkerEnd::Kind::wall_time) return inf;
-    const std::string& a = timing.answers();
-    if (end.kind != WorkerEnd::Kind::exited || end.exit_code != 0 || a.size() < 4) return std::nullopt;
+    const std::optional<std::string_view> payload = timing.single_answer();
+    if (end.kind != WorkerEnd::Kind::exited || end.exit_code != 0 || !payload) return std::nullopt;
+    const std::string text(*payload);
     long long calls = 0;
     double seconds = 0.0;
-    if (std::sscanf(a.c_str() + 4, "%lld %lf", &calls, &seconds) != 2 || calls <= 0 || !(seconds >= 0.0)) return std::nullopt;
+    if (std::sscanf(text.c_str(), "%lld %lf", &calls, &seconds) != 2 || calls <= 0 || !(seconds >= 0.0)) return std::nullopt;
     return seconds / double(calls);
 }
 
@@ -620,14 +621,11 @@ WorkerRender render_in_worker(const GradingSettings& settings, const std::string
         return result;
     };
     if (end.kind != WorkerEnd::Kind::exited || end.exit_code != 0) return trouble(trouble_from_end(end));
-    const std::string& answers = worker.answers();
-    std::uint32_t size = 0;
-    if (answers.size() >= 4) std::memcpy(&size, answers.data(), 4);
-    if (worker.answers_overflowed() || answers.size() < 4 || answers.size() - 4 != size)
-        return trouble({WorkerTrouble::Kind::malformed, "", "not one whole answer"});
+    const std::optional<std::string_view> payload = worker.single_answer();
+    if (!payload) return trouble({WorkerTrouble::Kind::malformed, "", "not one whole answer"});
     wire::RenderAnswer answer;
     try {
-        answer = wire::decode_render(std::string_view(answers).substr(4), grading_width, grading_height);
+        answer = wire::decode_render(*payload, grading_width, grading_height);
     } catch (const wire::WireError& e) {
         return trouble({WorkerTrouble::Kind::malformed, "", e.what()});
     }

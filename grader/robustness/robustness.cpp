@@ -94,15 +94,12 @@ void measure(const GradingSettings& settings, LessonGroup& group) {
         group.cases.clear();
     };
     if (end.kind != WorkerEnd::Kind::exited || end.exit_code != 0) return trouble(trouble_from_end(end));
-    const std::string& answers = worker.answers();
-    std::uint32_t size = 0;
-    if (answers.size() >= 4) std::memcpy(&size, answers.data(), 4);
-    if (worker.answers_overflowed() || answers.size() < 4 || answers.size() - 4 != size)
-        return trouble({WorkerTrouble::Kind::malformed, "", "not one whole answer"});
+    const std::optional<std::string_view> payload = worker.single_answer();
+    if (!payload) return trouble({WorkerTrouble::Kind::malformed, "", "not one whole answer"});
     bool finished = false;
     const bool available = stress::oracle_available();  // the same build: the judge knows it itself
     std::string exception;
-    std::string_view text = std::string_view(answers).substr(4);
+    std::string_view text = *payload;
     while (!text.empty()) {
         const std::size_t end_of_line = text.find('\n');
         if (end_of_line == std::string_view::npos) break;  // a record without its line break is incomplete

@@ -20,6 +20,8 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -60,7 +62,7 @@ class WorkerProcess {
 public:
     // interactive: the caller sends requests and reads each answer
     // (send/receive); otherwise the answers are collected in the background
-    // and read after finish() (answers()), at most max_answers bytes.
+    // and read after finish() (single_answer()), at most max_answers bytes.
     WorkerProcess(const std::string& program, const std::vector<std::string>& arguments, const WorkerLimits& limits,
                   bool interactive, std::size_t max_answers = 16u << 20);
     ~WorkerProcess();  // kills the worker if it still runs
@@ -80,10 +82,10 @@ public:
     // Closes the request channel, waits for the worker to end (within the
     // real-time limit), then kills what is left of it. Idempotent.
     WorkerEnd finish();
-    // Everything the worker's answer channel carried (collected mode), and
-    // whether it carried more than max_answers.
-    const std::string& answers() const;
-    bool answers_overflowed() const;
+    // Collected mode: the payload of the one frame (wire.h) a one-shot worker
+    // answers with; nothing unless its answer channel carried exactly one
+    // whole frame of at most max_answers bytes.
+    std::optional<std::string_view> single_answer() const;
     const WorkerOutput& output() const;
     double cpu_seconds() const;  // processor time the worker used (after finish)
 

@@ -11,6 +11,8 @@
 // worker's from escaping: there is nothing left to kill afterwards.
 #if defined(_WIN32)
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -226,8 +228,15 @@ WorkerEnd WorkerProcess::finish() {
     return end;
 }
 
-const std::string& WorkerProcess::answers() const { return impl_->answers; }
-bool WorkerProcess::answers_overflowed() const { return impl_->overflow; }
+
+std::optional<std::string_view> WorkerProcess::single_answer() const {
+    const std::string& a = impl_->answers;
+    std::uint32_t size = 0;
+    if (impl_->overflow || a.size() < sizeof size) return std::nullopt;
+    std::memcpy(&size, a.data(), sizeof size);
+    if (a.size() - sizeof size != size) return std::nullopt;
+    return std::string_view(a).substr(sizeof size);
+}
 const WorkerOutput& WorkerProcess::output() const { return impl_->output; }
 double WorkerProcess::cpu_seconds() const { return impl_->cpu; }
 
