@@ -252,7 +252,7 @@ string(REPLACE ";" "," system_folders "${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}
 add_test(NAME "grader attacks: including the teacher's solution is refused"
   COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${CMAKE_COMMAND}"
     "-DARGS=-DCOMPILER=${CMAKE_CXX_COMPILER}|-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/attacks/include_reference/sphere.cpp|-DCONTRACT=${CMAKE_BINARY_DIR}/contract|-DSYSTEM=${system_folders}|-DSTAMP=${work}/include_reference.stamp|-P|${PROJECT_SOURCE_DIR}/tools/check_student_includes.cmake"
-    "-DEXIT_CODE=1" "-DREGEX=it includes[ \n]+[^ ]*reference/sphere.cpp.[ \n]+A student file may include only"
+    "-DEXIT_CODE=1" "-DREGEX=it[ \n]+includes[ \n]+[^ ]*reference/sphere.cpp.[ \n]+A[ \n]+student[ \n]+file[ \n]+may[ \n]+include[ \n]+only"
     -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
 add_test(NAME "grader attacks: the stubs include only the contract"
   COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${CMAKE_COMMAND}"
