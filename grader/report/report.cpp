@@ -104,6 +104,12 @@ void print_details(std::FILE* out, const ExerciseResult& e, const PrintStyle& st
                                     .c_str());
     if (e.not_implemented && !style.verbose) {
         print_check(out, e.checks.front(), style, "");
+        // The table counts the checks without the pictures: so does this line.
+        const auto others = std::count_if(e.checks.begin(), e.checks.end(), [](const CheckResult& c) { return !c.image; }) - 1;
+        if (others > 0)
+            std::fprintf(out, "  %s\n", tr("ui.other_checks_hidden", {{"count", std::to_string(others)},
+                                                                     {"number", std::to_string(e.exercise->number)}})
+                                            .c_str());
         return;
     }
     int shown = 0, hidden = 0;

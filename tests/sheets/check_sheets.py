@@ -43,9 +43,9 @@ SOLUTION_SUFFIX = {"en": "-solutions.md", "de": "-loesungen.md"}
 PROGRAMS = {"render", "render-reference", "grader"}
 RENDER_OPTIONS_WITH_VALUE = {"-o", "--output", "--width", "--height", "--threads", "--spp", "--scale",
                              "--offset", "--count", "--seed"}
-RENDER_FLAGS = {"--list", "-h", "--help", "--version", "--brute-force"}
+RENDER_FLAGS = {"--list", "-h", "--help", "--version", "--brute-force", "--open", "--compare"}
 GRADER_OPTIONS_WITH_VALUE = {"--lang", "--json", "--junit", "--timeout", "--seed", "-o", "--output"}
-GRADER_FLAGS = {"--list", "-h", "--help", "--version", "--robustness", "-v", "--verbose"}
+GRADER_FLAGS = {"--list", "-h", "--help", "--version", "--robustness", "-v", "--verbose", "--open"}
 # The German sheets say "du", as the grader's German messages do: the formal
 # "Sie" and its forms are allowed only at the start of a sentence (where they
 # may mean "she", "it" or "they"), and the forms of "du" are capitalised only there.
@@ -54,6 +54,8 @@ INFORMAL_CAPITALISED = {"Du", "Dich", "Dir", "Dein", "Deine", "Deinen", "Deinem"
 KEYWORDS = {"if", "for", "while", "switch", "return", "sizeof", "catch", "else", "int", "double",
             "main", "decltype", "static_cast"}
 BUILD_PATHS = {"build", "build/bin", "build/bin/Release", "build/main.png"}
+# What the programs write when they run (the grader's folder of pictures and its page).
+OUTPUT_PATHS = {"grader-output", "grader-output/index.html"}
 CPP_DIRS = ("core", "student", "reference", "tools", "exercises/scenes", "grader")
 
 
@@ -68,6 +70,21 @@ class Checker:
         self.scenes = set(re.findall(r"RT_SCENE\(\s*(\w+)\s*,", self.sources))
         self.stubs = self._read_stubs()
         self.code_exercises = set(self.stubs)
+
+    def check_option_lists(self):
+        """The options this checker accepts must still be options of the programs."""
+        for program, source, options in (
+                ("render", "tools/render/render_args.cpp", RENDER_FLAGS | RENDER_OPTIONS_WITH_VALUE),
+                ("grader", "grader/options.cpp", GRADER_FLAGS | GRADER_OPTIONS_WITH_VALUE)):
+            path = self.repo / source
+            if not path.exists():
+                self.error(source, f"missing: the checker reads the options of {program} from it")
+                continue
+            text = path.read_text(encoding="utf-8")
+            for option in sorted(options):
+                if f'"{option}"' not in text:
+                    self.error(source, f"{program} has no option '{option}' any more: update the sheets and "
+                                       f"the option lists of tests/sheets/check_sheets.py")
 
     # ---- helpers ----
     def error(self, where, message):
@@ -331,7 +348,7 @@ class Checker:
                 return
             self.error(where, f"'{span}' is not a file the build makes")
             return
-        if (self.repo / path).exists():
+        if (self.repo / path).exists() or path in OUTPUT_PATHS:
             return
         if "/" not in path and path in self.file_names:
             return
@@ -489,6 +506,7 @@ def main(argv):
     repo = options.repo.resolve()
     programs = dict(item.split("=", 1) for item in options.run)
     c = Checker(repo, programs)
+    c.check_option_lists()
     sheets = {lang: sheets_by_number(repo / "exercises" / lang) for lang in LANGS}
     solutions = {lang: sheets_by_number(repo / "exercises" / lang / "solutions") for lang in LANGS}
 
