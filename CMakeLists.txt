@@ -152,9 +152,26 @@ endif()
 message(STATUS "Student code: ${RT_STUDENT_PATH}")
 
 # ---- the scenes: every .cpp file in exercises/scenes/ -------------------------
+# Two groups, so that a scene of your own rebuilds only what shows it:
+# rt_graded_scenes are the scenes the grader renders (its reference pictures,
+# and `random` for the checks that need many objects); the grader and its
+# workers link only these. rt_scenes holds every other scene file, yours too;
+# `render` and `render-reference` link both (RT_ALL_SCENES).
+set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random)
+set(RT_GRADED_SCENE_SOURCES "")
+foreach(name IN LISTS RT_GRADED_SCENE_NAMES)
+  list(APPEND RT_GRADED_SCENE_SOURCES ${PROJECT_SOURCE_DIR}/exercises/scenes/${name}.cpp)
+endforeach()
+add_library(rt_graded_scenes OBJECT ${RT_GRADED_SCENE_SOURCES})
+target_link_libraries(rt_graded_scenes PUBLIC rt_core)
 file(GLOB RT_SCENE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/exercises/scenes/*.cpp)
-add_library(rt_scenes OBJECT ${RT_SCENE_SOURCES})
-target_link_libraries(rt_scenes PUBLIC rt_core)
+list(REMOVE_ITEM RT_SCENE_SOURCES ${RT_GRADED_SCENE_SOURCES})
+set(RT_ALL_SCENES rt_graded_scenes)
+if(RT_SCENE_SOURCES)
+  add_library(rt_scenes OBJECT ${RT_SCENE_SOURCES})
+  target_link_libraries(rt_scenes PUBLIC rt_core)
+  list(APPEND RT_ALL_SCENES rt_scenes)
+endif()
 
 # ---- command-line helpers shared by the programs ------------------------------
 add_library(rt_cli STATIC tools/cli/args.cpp tools/cli/open_file.cpp tools/render/render_args.cpp tools/cli/terminal.cpp)
@@ -164,7 +181,7 @@ target_link_libraries(rt_cli PUBLIC rt_core)
 # rt_add_render(NAME IMPLEMENTATION): the render program for one implementation.
 function(rt_add_render name implementation)
   add_executable(${name} tools/render/render.cpp)
-  target_link_libraries(${name} PRIVATE rt_${implementation} rt_scenes rt_cli rt_core)
+  target_link_libraries(${name} PRIVATE rt_${implementation} ${RT_ALL_SCENES} rt_cli rt_core)
   target_compile_definitions(${name} PRIVATE RT_IMPLEMENTATION="${implementation}" RT_PROGRAM_NAME="${name}")
 endfunction()
 rt_add_render(render student)

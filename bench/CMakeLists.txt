@@ -7,18 +7,18 @@ add_subdirectory(numerics)
 
 # The time-against-error study: renders configurations in one process.
 add_executable(rt-bench-tradeoff tradeoff.cpp)
-target_link_libraries(rt-bench-tradeoff PRIVATE rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(rt-bench-tradeoff PRIVATE rt_reference rt_graded_scenes rt_cli rt_core)
 
 if(benchmark_FOUND)
   add_executable(rt-bench-kernels kernels.cpp)
-  target_link_libraries(rt-bench-kernels PRIVATE rt_reference rt_scenes rt_core benchmark::benchmark)
+  target_link_libraries(rt-bench-kernels PRIVATE rt_reference rt_graded_scenes rt_core benchmark::benchmark)
 else()
   message(STATUS "Google Benchmark not found: rt-bench-kernels is not built (Debian: apt-get install libbenchmark-dev)")
 endif()
 
 # Writes a scene as a POV-Ray file (bench/povray/ holds the six tutorial scenes).
 add_executable(rt-bench-pov export_pov.cpp)
-target_link_libraries(rt-bench-pov PRIVATE rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(rt-bench-pov PRIVATE rt_reference rt_graded_scenes rt_cli rt_core)
 
 # The only bench test in CTest: the programs start and write their output.
 if(RT_BUILD_TESTS)

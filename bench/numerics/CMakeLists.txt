@@ -14,7 +14,7 @@ foreach(implementation reference naive naive_student)
     set(name numerics-bench)
   endif()
   add_executable(${name} numerics_bench.cpp)
-  target_link_libraries(${name} PRIVATE rt_stress_compared rt_stress rt_${implementation} rt_scenes rt_cli rt_core)
+  target_link_libraries(${name} PRIVATE rt_stress_compared rt_stress rt_${implementation} rt_graded_scenes rt_cli rt_core)
   target_compile_definitions(${name} PRIVATE RT_IMPLEMENTATION="${implementation}")
 endforeach()
 

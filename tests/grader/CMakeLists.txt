@@ -25,14 +25,14 @@ set(references ${PROJECT_SOURCE_DIR}/grader/references)
 add_executable(grader_selftest
   unit/main.cpp unit/test_sha256.cpp unit/test_messages.cpp unit/test_protocol.cpp unit/test_exercises.cpp
   unit/test_image_compare.cpp unit/test_references.cpp unit/test_render_check.cpp unit/test_report_files.cpp)
-target_link_libraries(grader_selftest PRIVATE grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(grader_selftest PRIVATE grader_core grader_shared rt_reference rt_graded_scenes rt_cli rt_core)
 target_compile_definitions(grader_selftest PRIVATE
   RT_GRADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/grader" RT_GRADER_REFERENCE_DIR="${references}")
 doctest_discover_tests(grader_selftest TEST_PREFIX "grader unit: ")
 # The parts of grader --robustness (label robustness too, so that
 # ctest -L robustness runs everything about it).
 add_executable(grader_robustness_selftest unit/main.cpp unit/test_robustness.cpp)
-target_link_libraries(grader_robustness_selftest PRIVATE rt_stress_compared grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(grader_robustness_selftest PRIVATE rt_stress_compared grader_core grader_shared rt_reference rt_graded_scenes rt_cli rt_core)
 doctest_discover_tests(grader_robustness_selftest TEST_PREFIX "grader unit: ")
 # Their labels are set once CTest knows the discovered tests: doctest's
 # PROPERTIES would pass a list of labels on unquoted (only the first arrives).
@@ -310,7 +310,7 @@ function(render_same_as_brute_force mutant file scene)
       target_link_libraries(${program} PRIVATE grader_reference_${part})
     endif()
   endforeach()
-  target_link_libraries(${program} PRIVATE rt_scenes rt_cli rt_core)
+  target_link_libraries(${program} PRIVATE rt_graded_scenes rt_cli rt_core)
   target_compile_definitions(${program} PRIVATE RT_IMPLEMENTATION="student" RT_PROGRAM_NAME="render")
   set_target_properties(${program} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
   file(MAKE_DIRECTORY ${work}/render_${mutant})
@@ -462,4 +462,4 @@ set_tests_properties("grader reference: regenerate the reference images" PROPERT
 
 # The measuring tool of bench/grader_tolerance.sh (not a test).
 add_executable(grader-image-diff image_diff.cpp)
-target_link_libraries(grader-image-diff PRIVATE grader_core grader_shared rt_reference rt_scenes rt_cli rt_core)
+target_link_libraries(grader-image-diff PRIVATE grader_core grader_shared rt_reference rt_graded_scenes rt_cli rt_core)
