@@ -54,12 +54,17 @@ generator=""
 if [ ! -f build/CMakeCache.txt ] && command -v ninja >/dev/null 2>&1; then generator="-G Ninja"; fi
 # shellcheck disable=SC2086  # $generator is empty or two words
 cmake --preset student $generator
-cmake --build --preset student --parallel
-if [ -x build/bin/render-reference ]; then
+# The first picture as early as possible: render-reference alone builds in
+# about a fifth of the time of the rest, so the picture is there while the
+# grader still builds.
+if [ -d reference ]; then
+    cmake --build --preset student --parallel --target render-reference
     build/bin/render-reference main -o build/main.png
 else  # a student edition: no teacher's code, but the teacher's pictures
     cp exercises/pictures/main.png build/main.png
 fi
+say "setup: your first picture is build/main.png; now building render and the grader"
+cmake --build --preset student --parallel
 say ""
 say "setup: done. build/main.png shows the picture you will be able to render yourself."
 say "       Your own code renders with: build/bin/render main   (black until you solve the exercises)"
