@@ -73,7 +73,8 @@ target_link_libraries(rt_core PRIVATE PNG::PNG ZLIB::ZLIB)
 # ---- the two implementations of the exercise contract -------------------------
 # OBJECT libraries: their definitions go straight into each program, so the
 # core's calls to Sphere::intersect & co. always find them.
-set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp)
+set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp cylinder.cpp cone.cpp)
+list(TRANSFORM RT_EXERCISE_FILES REPLACE "\\.cpp$" "" OUTPUT_VARIABLE RT_EXERCISE_PARTS)  # sphere plane ...
 
 # The student edition (tools/make-student-edition) has no reference/: then
 # everything that needs the teacher's code is left out (render-reference,
@@ -157,7 +158,7 @@ message(STATUS "Student code: ${RT_STUDENT_PATH}")
 # and `random` for the checks that need many objects); the grader and its
 # workers link only these. rt_scenes holds every other scene file, yours too;
 # `render` and `render-reference` link both (RT_ALL_SCENES).
-set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random)
+set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random cylinder_cone)
 set(RT_GRADED_SCENE_SOURCES "")
 foreach(name IN LISTS RT_GRADED_SCENE_NAMES)
   list(APPEND RT_GRADED_SCENE_SOURCES ${PROJECT_SOURCE_DIR}/exercises/scenes/${name}.cpp)

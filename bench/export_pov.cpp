@@ -47,6 +47,18 @@ struct Writer {
         write_look(out, b);
         out << "}\n";
     }
+    void operator()(const rt::Cylinder& c) const {
+        // POV-Ray's cylinder is closed by its two discs, as ours is.
+        out << "cylinder { " << pov(c.c + c.h0 * c.a) << ", " << pov(c.c + c.h1 * c.a) << ", " << c.r << '\n';
+        write_look(out, c);
+        out << "}\n";
+    }
+    void operator()(const rt::Cone& c) const {
+        // base point, base radius, cap point, cap radius (0: the tip); closed by its base disc.
+        out << "cone { " << pov(c.apex + c.height * c.a) << ", " << c.base_radius() << ", " << pov(c.apex) << ", 0\n";
+        write_look(out, c);
+        out << "}\n";
+    }
     void operator()(const rt::Plane& p) const {
         // n·x + d = 0  <=>  (n/|n|)·x = -d/|n|
         out << "plane { " << pov(rt::normalize(p.n)) << ", " << -p.d / rt::norm(p.n) << '\n';

@@ -36,6 +36,12 @@ struct Transformer {
     SceneObject operator()(const Box& box) const {
         return Box(point(box.lower), point(box.upper), box);
     }
+    SceneObject operator()(const Cylinder& c) const {
+        return Cylinder(point(c.c), c.a, s * c.r, s * c.h0, s * c.h1, c);  // heights are lengths along a
+    }
+    SceneObject operator()(const Cone& c) const {
+        return Cone(point(c.apex), c.a, c.angle, s * c.height, c);  // angles do not change
+    }
 };
 
 }  // namespace

@@ -15,19 +15,20 @@ namespace rt {
 struct Scene {
     Camera camera;
     std::vector<Vec3> lights;          // point light sources
-    std::vector<SceneObject> objects;  // spheres, planes, boxes, in this order
+    std::vector<SceneObject> objects;  // spheres, planes, boxes, cylinders, cones, in this order
     double photo_exposure = 1.0;       // 0 = no exposure curve (see renderer.h)
 
     explicit Scene(const Camera& camera) : camera(camera) {}
 
-    // Appends an object (a Sphere, Plane or Box) or a light; returns *this so
+    // Appends an object (a Sphere, Plane, Box, Cylinder or Cone) or a light; returns *this so
     // that calls can be chained.
     Scene& add(const SceneObject& object);
     Scene& add_light(const Vec3& position);
 };
 
 // The same scene with every length multiplied by `scale` and then moved by
-// `offset`: positions, radii, plane constants, box corners, camera and lights.
+// `offset`: positions, radii, heights, plane constants, box corners, camera
+// and lights.
 // An ideal ray tracer renders the same image for every scale and offset.
 Scene transformed(const Scene& scene, double scale, const Vec3& offset);
 

@@ -1,15 +1,17 @@
-// One object of a scene: a sphere, a plane or a box.
+// One object of a scene: a sphere, a plane, a box, a cylinder or a cone.
 //
 // The engine keeps the objects of a scene in one list. Each entry holds one
-// of the three shapes (a std::variant) and passes every question on to it:
-// obj.intersect(v, w) calls Sphere::intersect, Plane::intersect or
-// Box::intersect, whichever obj holds. This is the Python course's "every
+// of the shapes (a std::variant) and passes every question on to it:
+// obj.intersect(v, w) calls Sphere::intersect, Plane::intersect, ...,
+// whichever obj holds. This is the Python course's "every
 // object has intersect, get_normal and shader", without virtual functions.
 #pragma once
 
 #include <variant>
 
 #include "core/box.h"
+#include "core/cone.h"
+#include "core/cylinder.h"
 #include "core/plane.h"
 #include "core/sphere.h"
 #include "core/vec3.h"
@@ -20,11 +22,15 @@ struct Scene;
 
 class SceneObject {
 public:
-    using Shape = std::variant<Sphere, Plane, Box>;
+    // The order is part of the grader's wire format and reference manifest:
+    // new shapes go at the end.
+    using Shape = std::variant<Sphere, Plane, Box, Cylinder, Cone>;
 
     SceneObject(const Sphere& s) : shape_(s) {}
     SceneObject(const Plane& p) : shape_(p) {}
     SceneObject(const Box& b) : shape_(b) {}
+    SceneObject(const Cylinder& c) : shape_(c) {}
+    SceneObject(const Cone& c) : shape_(c) {}
 
     // The nearest t > 0 at which the ray v + t*w enters this object, or rt::inf.
     double intersect(const Vec3& v, const Vec3& w) const {

@@ -1,10 +1,12 @@
-// The constructors of the three shapes: they check the numbers a scene
+// The constructors of the shapes: they check the numbers a scene
 // gives them, so that a mistake in a scene file is reported by name
 // instead of producing a black or NaN image.
 #include <cmath>
 #include <sstream>
 
 #include "core/box.h"
+#include "core/cone.h"
+#include "core/cylinder.h"
 #include "core/error.h"
 #include "core/object.h"
 #include "core/plane.h"
@@ -50,5 +52,40 @@ Box::Box(const Vec3& lower, const Vec3& upper, const Object& look) : Object(look
         fail("Box: the lower corner ", lower, " must be smaller than the upper corner ", upper,
              " in every component (x, y and z)");
 }
+
+namespace {
+
+// The axis of a cylinder or cone, made a unit vector (or refused).
+Vec3 unit_axis(const Vec3& a, const char* what) {
+    if (a == Vec3{0.0, 0.0, 0.0}) fail(what, ": the axis a must not be the zero vector");
+    const double length = norm(a);
+    if (!(length > 0.0) || !std::isfinite(length)) fail(what, ": the axis ", a, " is too short or too long to be normalised");
+    return a / length;
+}
+
+}  // namespace
+
+Cylinder::Cylinder(const Vec3& c, const Vec3& a, double r, double h0, double h1, const Object& look)
+    : Object(look), c(c), a(a), r(r), h0(h0), h1(h1) {
+    check_object(look, "Cylinder");
+    if (!is_finite(c) || !is_finite(a) || !std::isfinite(r) || !std::isfinite(h0) || !std::isfinite(h1))
+        fail("Cylinder: point ", c, ", axis ", a, ", radius ", r, " and heights ", h0, ", ", h1, " must be finite");
+    this->a = unit_axis(a, "Cylinder");
+    if (!(r > 0.0)) fail("Cylinder: the radius must be > 0, got ", r);
+    if (!(h0 < h1)) fail("Cylinder: the bottom height h0 = ", h0, " must be smaller than the top height h1 = ", h1);
+}
+
+Cone::Cone(const Vec3& apex, const Vec3& a, double angle, double height, const Object& look)
+    : Object(look), apex(apex), a(a), angle(angle), height(height) {
+    check_object(look, "Cone");
+    if (!is_finite(apex) || !is_finite(a) || !std::isfinite(angle) || !std::isfinite(height))
+        fail("Cone: apex ", apex, ", axis ", a, ", angle ", angle, " and height ", height, " must be finite");
+    this->a = unit_axis(a, "Cone");
+    if (!(angle > 0.0 && angle < 0.5 * pi))
+        fail("Cone: the angle between axis and side must lie between 0 and pi/2 (in radians), got ", angle);
+    if (!(height > 0.0)) fail("Cone: the height must be > 0, got ", height);
+}
+
+double Cone::base_radius() const { return height * std::tan(angle); }
 
 }  // namespace rt

@@ -76,7 +76,10 @@ bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const S
                 using Shape = std::decay_t<decltype(s)>;
                 if constexpr (std::is_same_v<Shape, Sphere>) return magnitude(s.m) + s.r;
                 else if constexpr (std::is_same_v<Shape, Plane>) return std::fabs(s.d) / norm(s.n);
-                else return largest(magnitude(s.lower), magnitude(s.upper));
+                else if constexpr (std::is_same_v<Shape, Box>) return largest(magnitude(s.lower), magnitude(s.upper));
+                else if constexpr (std::is_same_v<Shape, Cylinder>)
+                    return magnitude(s.c) + s.r + largest(std::fabs(s.h0), std::fabs(s.h1));
+                else return magnitude(s.apex) + s.height + s.base_radius();
             },
             object.shape());
     };

@@ -49,7 +49,8 @@ add_library(grader_core OBJECT
   checks/check_support.cpp
   checks/ex02_sphere_intersect.cpp checks/ex04_sphere_normal.cpp checks/ex05_diffuse_shader.cpp
   checks/ex07_plane_intersect.cpp checks/ex08_box_normal.cpp checks/ex09_reflected_direction.cpp
-  checks/ex10_reflection_shader.cpp
+  checks/ex10_reflection_shader.cpp checks/ex12_cylinder_intersect.cpp checks/ex13_cylinder_normal.cpp
+  checks/ex15_cone_intersect.cpp checks/ex16_cone_normal.cpp
   images/image_compare.cpp images/references.cpp images/sha256.cpp
   messages/catalogue.cpp messages/messages.cpp
   report/report.cpp report/report_files.cpp report/index_page.cpp
@@ -115,7 +116,7 @@ if(RT_HAVE_REFERENCE AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_OBJCOPY AN
   set(RT_SWAP_IN ON)
 endif()
 # rt_add_swap_workers(WORKER SOURCES...): the swap-in workers WORKER-swap-N
-# (N = 2, 4, 5, 7, 8, 9, 10) of a worker whose four exercise files are SOURCES.
+# (N = every code exercise) of a worker whose exercise files are SOURCES.
 function(rt_add_swap_workers worker)
   # The student's side once more, without optimisation: every call to an
   # exercise function stays a call of its symbol.
@@ -136,7 +137,14 @@ function(rt_add_swap_workers worker)
     7 _ZNK2rt5Plane9intersectERKNS_4Vec3ES3_
     8 _ZNK2rt3Box10get_normalERKNS_4Vec3E
     9 _ZN2rt19reflected_directionERKNS_4Vec3ES2_
-    10 _ZN2rt17reflection_shaderERKNS_4Vec3ES2_S2_RKNS_5SceneEi)
+    10 _ZN2rt17reflection_shaderERKNS_4Vec3ES2_S2_RKNS_5SceneEi
+    12 _ZNK2rt8Cylinder9intersectERKNS_4Vec3ES3_
+    13 _ZNK2rt8Cylinder10get_normalERKNS_4Vec3E
+    15 _ZNK2rt4Cone9intersectERKNS_4Vec3ES3_
+    16 _ZNK2rt4Cone10get_normalERKNS_4Vec3E)
+  # One object per exercise file, K = 0 .. last.
+  list(LENGTH RT_EXERCISE_FILES file_count)
+  math(EXPR last "${file_count} - 1")
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${worker}-swap)
   set(all_objects "")
   set(pairs "")
@@ -146,12 +154,12 @@ function(rt_add_swap_workers worker)
     list(APPEND numbers ${number})
     list(APPEND pairs "${number}=${symbol}")
     foreach(kind IN ITEMS student teacher)
-      foreach(k RANGE 3)
+      foreach(k RANGE ${last})
         list(APPEND all_objects ${out}/${number}/${kind}-${k}.o)
       endforeach()
     endforeach()
   endwhile()
-  # One command makes the objects of all seven (nm once per object).
+  # One command makes the objects of all of them (nm once per object).
   list(JOIN pairs "|" keep)
   add_custom_command(OUTPUT ${all_objects}
     COMMAND ${CMAKE_COMMAND} -DOBJCOPY=${CMAKE_OBJCOPY} -DNM=${CMAKE_NM} "-DKEEP=${keep}"
@@ -166,7 +174,7 @@ function(rt_add_swap_workers worker)
   foreach(number IN LISTS numbers)
     set(objects "")
     foreach(kind IN ITEMS student teacher)
-      foreach(k RANGE 3)
+      foreach(k RANGE ${last})
         list(APPEND objects ${out}/${number}/${kind}-${k}.o)
       endforeach()
     endforeach()
@@ -188,15 +196,15 @@ endif()
 
 # The reference solution file by file, so that a test fixture can replace one file.
 if(RT_HAVE_REFERENCE)
-  foreach(file IN ITEMS sphere plane box shading)
+  foreach(file IN LISTS RT_EXERCISE_PARTS)
     add_library(grader_reference_${file} OBJECT ${PROJECT_SOURCE_DIR}/reference/${file}.cpp)
     target_link_libraries(grader_reference_${file} PUBLIC rt_core)
   endforeach()
 endif()
 
 # rt_add_grader_fixture(NAME FILE): a worker whose one exercise file FILE
-# (sphere.cpp, plane.cpp, box.cpp or shading.cpp by its name) replaces the
-# reference's; the other three come from reference/. The self-tests grade
+# (sphere.cpp, plane.cpp, box.cpp, shading.cpp, cylinder.cpp or cone.cpp by
+# its name) replaces the reference's; the others come from reference/. The self-tests grade
 # it with `grader --worker` it.
 function(rt_add_grader_fixture name file)
   cmake_parse_arguments(PARSE_ARGV 2 F "SWAP" "" "")
@@ -207,7 +215,7 @@ function(rt_add_grader_fixture name file)
     target_compile_options(${name}_file PRIVATE -Wno-unused-parameter)
   endif()
   set(parts ${name}_file)
-  foreach(part IN ITEMS sphere plane box shading)
+  foreach(part IN LISTS RT_EXERCISE_PARTS)
     if(NOT part STREQUAL replaced)
       list(APPEND parts grader_reference_${part})
     endif()
@@ -216,7 +224,7 @@ function(rt_add_grader_fixture name file)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
   if(F_SWAP AND RT_SWAP_IN)  # its swap-in workers too
     set(sources ${file})
-    foreach(part IN ITEMS sphere plane box shading)
+    foreach(part IN LISTS RT_EXERCISE_PARTS)
       if(NOT part STREQUAL replaced)
         list(APPEND sources ${PROJECT_SOURCE_DIR}/reference/${part}.cpp)
       endif()

@@ -3,26 +3,33 @@
 #include <algorithm>
 #include <cctype>
 
+#include "grader/messages/messages.h"
+
 namespace rt::grader {
 
 const std::vector<Exercise>& exercises() {
     static const std::vector<Exercise> list = {
-        {2, "ex02", "Sphere::intersect", "sphere.cpp", {"example1"}, {}},
-        {4, "ex04", "Sphere::get_normal", "sphere.cpp", {"example2"}, {}},
-        {5, "ex05", "diffuse_shader", "shading.cpp", {"example2"}, {}},
-        {7, "ex07", "Plane::intersect", "plane.cpp", {"example3"}, {}},
-        {8, "ex08", "Box::get_normal", "box.cpp", {"example4"}, {}},
-        {9, "ex09", "reflected_direction", "shading.cpp", {"example5", "main"}, {}},
+        {2, "ex02", "Sphere::intersect", "sphere.cpp", {"example1"}, {}, 3},
+        {4, "ex04", "Sphere::get_normal", "sphere.cpp", {"example2"}, {}, 4},
+        {5, "ex05", "diffuse_shader", "shading.cpp", {"example2"}, {}, 4},
+        {7, "ex07", "Plane::intersect", "plane.cpp", {"example3"}, {}, 5},
+        {8, "ex08", "Box::get_normal", "box.cpp", {"example4"}, {}, 6},
+        {9, "ex09", "reflected_direction", "shading.cpp", {"example5", "main"}, {}, 7},
         // The reflection checks look into mirror boxes, one of them lit: they
         // call the diffuse light (5), the box normal (8) and the reflected
         // direction (9) too.
-        {10, "ex10", "reflection_shader", "shading.cpp", {"example5", "main"}, {5, 8, 9}},
+        {10, "ex10", "reflection_shader", "shading.cpp", {"example5", "main"}, {5, 8, 9}, 7},
+        // Sheet 10 (the tutorial's chapter 4): cylinders and cones.
+        {12, "ex12", "Cylinder::intersect", "cylinder.cpp", {"cylinder_cone"}, {}, 10},
+        {13, "ex13", "Cylinder::get_normal", "cylinder.cpp", {"cylinder_cone"}, {}, 10},
+        {15, "ex15", "Cone::intersect", "cone.cpp", {"cylinder_cone"}, {}, 10},
+        {16, "ex16", "Cone::get_normal", "cone.cpp", {"cylinder_cone"}, {}, 10},
     };
     return list;
 }
 
 const std::vector<int>& theory_exercises() {
-    static const std::vector<int> list = {1, 3, 6};
+    static const std::vector<int> list = {1, 3, 6, 11, 14};
     return list;
 }
 
@@ -31,6 +38,8 @@ const std::vector<int>& theory_exercises() {
 // ambient light only: their normal is computed but does not matter.
 const std::vector<GradedScene>& graded_scenes() {
     static const std::vector<GradedScene> list = {
+        // The floor mirrors the cylinders and cones (7, 9, 10), all of it lit (5).
+        {"cylinder_cone", {5, 7, 9, 10, 12, 13, 15, 16}, {5, 7, 9, 10, 12, 13, 15, 16}},
         {"example1", {2}, {2, 4}},
         {"example2", {2, 4, 5}, {2, 4, 5}},
         {"example3", {2, 4, 5, 7}, {2, 4, 5, 7}},
@@ -51,6 +60,16 @@ const GradedScene* find_graded_scene(std::string_view name) {
     for (const GradedScene& s : graded_scenes())
         if (s.name == name) return &s;
     return nullptr;
+}
+
+std::string code_exercise_list() {
+    std::string list;
+    const std::vector<Exercise>& all = exercises();
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        if (k > 0) list += k + 1 == all.size() ? tr("ui.list_and") : ", ";
+        list += std::to_string(all[k].number);
+    }
+    return list;
 }
 
 int parse_exercise(std::string_view text) {

@@ -14,12 +14,13 @@ inline constexpr int grading_width = 320;
 inline constexpr int grading_height = 240;
 
 struct Exercise {
-    int number;                      // as on the sheets: 2, 4, 5, 7, 8, 9, 10
+    int number;                      // as on the sheets: 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16
     std::string_view id;             // "ex02": test suite, stub marker, message keys
     std::string_view function;       // what the student writes, e.g. "Sphere::intersect"
     std::string_view file;           // where, e.g. "sphere.cpp"
     std::vector<std::string_view> scenes;  // the image checks (SPEC.md's table)
     std::vector<int> unit_needs;     // exercises whose code the unit checks call too
+    int sheet = 0;                   // the sheet that teaches it (exercises/en/NN-*.md)
 };
 
 struct GradedScene {
@@ -30,7 +31,7 @@ struct GradedScene {
 
 // All code exercises, in the order of the sheets.
 const std::vector<Exercise>& exercises();
-// The theory exercises (answered on paper): 1, 3, 6.
+// The theory exercises (answered on paper): 1, 3, 6, 11, 14.
 const std::vector<int>& theory_exercises();
 // The scenes of the image checks, sorted by name.
 const std::vector<GradedScene>& graded_scenes();
@@ -38,6 +39,9 @@ const std::vector<GradedScene>& graded_scenes();
 // nullptr if there is no code exercise of that number / scene of that name.
 const Exercise* find_exercise(int number);
 const GradedScene* find_graded_scene(std::string_view name);
+
+// "2, 4, 5, 7, 8, 9, 10, 12, 13, 15 and 16" in the current language, for messages.
+std::string code_exercise_list();
 
 // "2", "02", "ex02", "ex2", "Ex02" -> 2; 0 for anything else.
 int parse_exercise(std::string_view text);

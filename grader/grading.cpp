@@ -194,12 +194,12 @@ struct UnitRun {
 // "your sphere covers 1 204 pixels, the reference 3 318" for each kind of
 // object whose silhouette differs by more than the tolerance allows.
 std::string silhouette_text(const std::string& scene_name, const CheckedRender& render,
-                            const std::array<long long, 4>& reference) {
-    std::array<int, 4> objects{};
+                            const std::array<long long, object_kinds>& reference) {
+    std::array<int, object_kinds> objects{};
     if (const SceneInfo* info = find_scene(scene_name))
         for (const SceneObject& o : info->make({}).objects) ++objects[1 + o.shape().index()];
     std::string text;
-    for (int kind = spheres; kind <= boxes; ++kind) {
+    for (int kind = spheres; kind < object_kinds; ++kind) {
         const long long mine = render.coverage[std::size_t(kind)], theirs = reference[std::size_t(kind)];
         if (std::llabs(mine - theirs) <= image_tolerance.pixels) continue;
         const std::string key = std::string("ui.silhouette.") + object_kind_names[kind] +

@@ -51,8 +51,8 @@ void add_exercise(Options& o, const std::string& text) {
         return;
     }
     for (int theory : theory_exercises())
-        if (theory == number) bad("ui.error.theory", {{"number", std::to_string(number)}});
-    bad("ui.error.unknown_exercise", {{"text", text}});
+        if (theory == number) bad("ui.error.theory", {{"number", std::to_string(number)}, {"list", code_exercise_list()}});
+    bad("ui.error.unknown_exercise", {{"text", text}, {"list", code_exercise_list()}});
 }
 
 }  // namespace

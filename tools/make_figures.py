@@ -6,7 +6,7 @@
 
 Standard library only. Every position is computed from the same formulas the
 sheets teach (the two roots of the sphere equation, the slab parameters, the
-mirror formula), so the labels and the drawing cannot disagree. Figures with
+mirror formula, the roots of the cylinder equation), so the labels and the drawing cannot disagree. Figures with
 words come in two languages (NAME-en.svg, NAME-de.svg); figures with only
 mathematical labels exist once.
 
@@ -607,6 +607,92 @@ def mirror():
     return f
 
 
+def cylinder():
+    """The cylinder seen from the side: axis c + h a, radius r, lids at the heights
+    h0 and h1, and a ray v + t w entering through the side, with the parts d⊥ and
+    w⊥ of d = v - c and w across the axis."""
+    f = Figure(640, 380, 52.0, (20, 350), "A ray enters a cylinder through its side: the parts across the axis")
+    c, a, r, h0, h1 = (7.6, 0.4), (0.0, 1.0), 1.6, 1.1, 4.8
+    v, w = (0.9, 2.1), (1.8, 0.55)
+    # The quadratic of exercise 11, in the drawing plane (the axis lies in it).
+    d = sub(v, c)
+    d_perp = sub(d, mul(dot(d, a), a))
+    w_perp = sub(w, mul(dot(w, a), a))
+    qa, qb = dot(w_perp, w_perp), 2 * dot(d_perp, w_perp)
+    qc = dot(d_perp, d_perp) - r * r
+    root = math.sqrt(qb * qb - 4 * qa * qc)
+    t0, t1 = (-qb - root) / (2 * qa), (-qb + root) / (2 * qa)
+    x0, x1 = add(v, mul(t0, w)), add(v, mul(t1, w))
+    assert h0 <= dot(sub(x0, c), a) <= h1 and h0 <= dot(sub(x1, c), a) <= h1
+    bottom, top = add(c, mul(h0, a)), add(c, mul(h1, a))
+    ry = 0.28  # the lids, seen a little from above, are ellipses
+
+    def ellipse(centre, dash=None, fill="none"):
+        x, y = f.px(centre)
+        extra = f' stroke-dasharray="{dash}"' if dash else ""
+        f.raw(f'<ellipse cx="{fmt(x)}" cy="{fmt(y)}" rx="{fmt(r * f.scale)}" ry="{fmt(ry * f.scale)}" '
+              f'fill="{fill}" stroke="{INK}" stroke-width="1.5"{extra}/>')
+
+    # the body: the side between the lids, the bottom lid's back half hidden
+    f.polyline([add(bottom, (-r, 0)), add(top, (-r, 0)), add(top, (r, 0)), add(bottom, (r, 0))],
+               "none", 0, fill=FILL, closed=True)
+    ellipse(bottom, fill=FILL)
+    f.raw(f'<rect x="{fmt(f.px(add(bottom, (-r, 0)))[0])}" y="{fmt(f.px(bottom)[1] - ry * f.scale - 1)}" '
+          f'width="{fmt(2 * r * f.scale)}" height="{fmt(ry * f.scale + 1)}" fill="{FILL}"/>')
+    ellipse(bottom, dash="4 3")
+    steps = 24
+    front = [add(bottom, (r * math.cos(math.pi + math.pi * k / steps), ry * math.sin(math.pi + math.pi * k / steps)))
+             for k in range(steps + 1)]
+    f.polyline(front, INK, 1.5)
+    f.line(add(bottom, (-r, 0)), add(top, (-r, 0)), INK, 1.5)
+    f.line(add(bottom, (r, 0)), add(top, (r, 0)), INK, 1.5)
+    ellipse(top, fill="#d6e4f5")
+    # the axis and its direction a
+    f.line(add(c, mul(-0.5, a)), add(c, mul(h1 + 1.2, a)), MUTED, 1, dash="8 3 2 3")
+    f.dot(c)
+    f.text(c, "^c", dx=-22, dy=6)
+    f.arrow(c, add(c, mul(0.7, a)), INK, 2)
+    f.text(add(c, mul(0.7, a)), "^a", dx=8, dy=14)
+    # the heights h0 and h1, measured from c along a
+    f.line(c, add(c, (3.3, 0)), MUTED, 1, dash="3 3")
+    f.line(add(bottom, (r, 0)), add(bottom, (2.1, 0)), MUTED, 1, dash="3 3")
+    f.line(add(top, (r, 0)), add(top, (3.3, 0)), MUTED, 1, dash="3 3")
+    for x, h, name in ((c[0] + 2.0, h0, "h_0"), (c[0] + 3.1, h1, "h_1")):
+        f.line((x, c[1]), (x, c[1] + h), INK, 1.1, arrow=True)
+        f.line((x, c[1] + h), (x, c[1]), INK, 1.1, arrow=True)
+        f.text((x, c[1] + h / 2), name, dx=6, dy=6, size=16)
+    # the radius on the top lid
+    f.line(top, add(top, (r, 0)), INK, 1.2, dash="4 3")
+    f.text(add(top, (r / 2, 0)), "r", dx=-4, dy=-8, size=17)
+    # d = v - c and its part d⊥ across the axis, from the foot of v on the axis
+    foot = add(c, mul(dot(d, a), a))
+    f.line(c, v, MUTED, 1.2, dash="5 4")
+    f.text(add(c, mul(0.62, sub(v, c))), "^d", colour=MUTED, dx=-4, dy=22)
+    f.arrow(foot, v, NORMAL, 1.8)
+    f.polyline([add(foot, (-0.22, 0)), add(foot, (-0.22, 0.22)), add(foot, (0, 0.22))], NORMAL, 1)
+    f.text(add(foot, mul(0.3, sub(v, foot))), "^d_⊥", colour=NORMAL, dx=-10, dy=-8)
+    # the ray: solid up to where it enters, hidden (dashed) inside, then out again
+    f.line(v, x0, RAY, 1.8)
+    f.line(x0, x1, RAY, 1.2, dash="4 3")
+    f.line(x1, add(v, mul(t1 + 0.6, w)), RAY, 1.8)
+    f.arrow(v, add(v, w), RAY, 2.6)
+    f.dot(v)
+    f.text(v, "^v", dx=-24, dy=4)
+    f.text(add(v, w), "^w", colour=RAY, dx=2, dy=20)
+    # w and its part w⊥ across the axis: the right triangle over w
+    corner = add(v, mul(dot(w, a), a))
+    f.line(v, corner, MUTED, 1, dash="2 3")
+    f.arrow(corner, add(corner, w_perp), NORMAL, 1.8)
+    f.text(corner, "^w_⊥", colour=NORMAL, dx=14, dy=-8)
+    # where it enters: at the distance r from the axis
+    across = add(c, mul(dot(sub(x0, c), a), a))
+    f.line(x0, across, MUTED, 1.2, dash="4 3")
+    f.text(mul(0.5, add(x0, across)), "r", colour=MUTED, dx=-4, dy=18, size=16)
+    f.dot(x0, RAY)
+    f.text(x0, "^v + t^w", colour=RAY, anchor="end", dx=-12, dy=-20)
+    return f
+
+
 FIGURES = {
     "raytracing-en.svg": lambda: raytracing("en"),
     "raytracing-de.svg": lambda: raytracing("de"),
@@ -617,6 +703,7 @@ FIGURES = {
     "slab.svg": slab,
     "box-normal.svg": box_normal,
     "mirror.svg": mirror,
+    "cylinder.svg": cylinder,
 }
 
 

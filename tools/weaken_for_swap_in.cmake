@@ -15,7 +15,7 @@ cmake_minimum_required(VERSION 3.25)
 file(MAKE_DIRECTORY ${OUT})
 string(REPLACE "|" ";" STUDENT "${STUDENT}")  # "|"-separated: a ";" would split the command line
 string(REPLACE "|" ";" TEACHER "${TEACHER}")
-# Only the four files' objects (not a precompiled header's).
+# Only the exercise files' objects (not a precompiled header's).
 list(FILTER STUDENT INCLUDE REGEX "\\.cpp\\.o(bj)?$")
 list(FILTER TEACHER INCLUDE REGEX "\\.cpp\\.o(bj)?$")
 

@@ -33,6 +33,13 @@ inline double coordinate_scale(const Box& b) {
     return std::max({std::fabs(b.lower.x), std::fabs(b.lower.y), std::fabs(b.lower.z), std::fabs(b.upper.x),
                      std::fabs(b.upper.y), std::fabs(b.upper.z)});
 }
+inline double coordinate_scale(const Cylinder& c) {
+    return std::max({std::fabs(c.c.x), std::fabs(c.c.y), std::fabs(c.c.z)}) + c.r +
+           std::max(std::fabs(c.h0), std::fabs(c.h1));
+}
+inline double coordinate_scale(const Cone& c) {
+    return std::max({std::fabs(c.apex.x), std::fabs(c.apex.y), std::fabs(c.apex.z)}) + c.height + c.base_radius();
+}
 inline double coordinate_scale(const SceneObject& object) {
     return std::visit([](const auto& s) { return coordinate_scale(s); }, object.shape());
 }
@@ -55,10 +62,55 @@ inline double surface_error_bound(const SceneObject& object, const Vec3& p) {
 // nearer to the face next to the one the ray entered; then the nearest face
 // that faces the ray is the right one. (A mirror ray reflected at the wrong
 // face would run straight back into the box.)
+// The same holds at the rim of a cylinder or cone, where the side meets a lid.
+inline Vec3 side_normal(const Cylinder& s, const Vec3& p) {
+    const Vec3 d = p - s.c;
+    const Vec3 across = d - dot(d, s.a) * s.a;
+    const double length = norm(across);
+    return length > 0.0 && std::isfinite(length) ? across / length : Vec3{0.0, 0.0, 0.0};
+}
+inline Vec3 side_normal(const Cone& s, const Vec3& p) {
+    // Outward across the side: cos(angle) times the direction away from the
+    // axis, minus sin(angle) times the axis.
+    const Vec3 d = p - s.apex;
+    const Vec3 across = d - dot(d, s.a) * s.a;
+    const double length = norm(across);
+    if (!(length > 0.0) || !std::isfinite(length)) return -s.a;  // the tip
+    return std::cos(s.angle) * (across / length) - std::sin(s.angle) * s.a;
+}
+// Of the candidate normals that face the ray (n·c > 0), the one whose
+// surface is nearest to p; `fallback` if none faces it.
+template <std::size_t N>
+Vec3 nearest_facing(const Vec3 (&normals)[N], const double (&distances)[N], const Vec3& c, const Vec3& fallback) {
+    Vec3 best = fallback;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < N; ++k)
+        if (dot(normals[k], c) > 0.0 && distances[k] < nearest) nearest = distances[k], best = normals[k];
+    return best;
+}
+
 inline Vec3 seen_normal(const SceneObject& object, const Vec3& p, const Vec3& c) {
     const Vec3 n = object.get_normal(p);
+    if (dot(n, c) > 0.0) return n;
+    if (const Cylinder* cyl = std::get_if<Cylinder>(&object.shape())) {
+        const Vec3 d = p - cyl->c;
+        const double h = dot(d, cyl->a);
+        const Vec3 normals[3] = {side_normal(*cyl, p), -cyl->a, cyl->a};
+        const double distances[3] = {std::fabs(norm(d - h * cyl->a) - cyl->r), std::fabs(h - cyl->h0),
+                                     std::fabs(h - cyl->h1)};
+        return nearest_facing(normals, distances, c, n);
+    }
+    if (const Cone* cone = std::get_if<Cone>(&object.shape())) {
+        const Vec3 d = p - cone->apex;
+        const double h = dot(d, cone->a);
+        const double across = norm(d - h * cone->a);
+        const Vec3 normals[2] = {side_normal(*cone, p), cone->a};
+        const double distances[2] = {std::fabs(across * std::cos(cone->angle) - h * std::sin(cone->angle)),
+                                     std::fabs(h - cone->height)};
+        return nearest_facing(normals, distances, c, n);
+    }
     const Box* box = std::get_if<Box>(&object.shape());
-    if (box == nullptr || dot(n, c) > 0.0) return n;
+    if (box == nullptr) return n;
     Vec3 best = n;
     double nearest = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 3; ++i)
@@ -112,6 +164,32 @@ inline Vec3 surface_point(const Box& b, const Vec3& p, const Vec3& n) {
         const double low = next_toward(b.lower[i], b.upper[i]), high = next_toward(b.upper[i], b.lower[i]);
         q[i] = low <= high ? std::clamp(p[i], low, high) : 0.5 * b.lower[i] + 0.5 * b.upper[i];
     }
+    return is_finite(q) ? q : p;
+}
+inline Vec3 surface_point(const Cylinder& s, const Vec3& p, const Vec3& n) {
+    // Onto the lid whose normal n is (its height exactly), or radially onto the side.
+    const Vec3 d = p - s.c;
+    const double h = dot(d, s.a);
+    const double along = dot(n, s.a);
+    if (along > 0.999) return p + (s.h1 - h) * s.a;
+    if (along < -0.999) return p + (s.h0 - h) * s.a;
+    const Vec3 across = d - h * s.a;
+    const double length = norm(across);
+    if (!(length > 0.0) || !std::isfinite(length)) return p;
+    const Vec3 q = s.c + h * s.a + (s.r / length) * across;
+    return is_finite(q) ? q : p;
+}
+inline Vec3 surface_point(const Cone& s, const Vec3& p, const Vec3& n) {
+    // Onto the base's plane, or onto the nearest point of the side line
+    // through the tip in the plane of the axis and p.
+    const Vec3 d = p - s.apex;
+    const double h = dot(d, s.a);
+    if (dot(n, s.a) > 0.999) return p + (s.height - h) * s.a;
+    const Vec3 across = d - h * s.a;
+    const double length = norm(across);
+    if (!(length > 0.0) || !std::isfinite(length)) return p;
+    const Vec3 line = std::cos(s.angle) * s.a + std::sin(s.angle) * (across / length);
+    const Vec3 q = s.apex + dot(d, line) * line;
     return is_finite(q) ? q : p;
 }
 inline Vec3 surface_point(const SceneObject& object, const Vec3& p, const Vec3& n) {

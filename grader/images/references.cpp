@@ -40,6 +40,13 @@ struct Describer {
     std::string operator()(const Sphere& s) const { return "sphere " + bits(s.m) + " " + bits(s.r) + " " + look_of(s); }
     std::string operator()(const Plane& p) const { return "plane " + bits(p.n) + " " + bits(p.d) + " " + look_of(p); }
     std::string operator()(const Box& b) const { return "box " + bits(b.lower) + " " + bits(b.upper) + " " + look_of(b); }
+    std::string operator()(const Cylinder& c) const {
+        return "cylinder " + bits(c.c) + " " + bits(c.a) + " " + bits(c.r) + " " + bits(c.h0) + " " + bits(c.h1) + " " +
+               look_of(c);
+    }
+    std::string operator()(const Cone& c) const {
+        return "cone " + bits(c.apex) + " " + bits(c.a) + " " + bits(c.angle) + " " + bits(c.height) + " " + look_of(c);
+    }
 };
 
 bool parse_count(const std::string& text, long long& value) {
@@ -52,7 +59,7 @@ bool is_hex_digest(const std::string& text) {
     return text.size() == 64 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
-// "image example1 320x240 png=<hex> scene=<hex> none=N sphere=N plane=N box=N"
+// "image example1 320x240 png=<hex> scene=<hex> none=N sphere=N plane=N box=N cylinder=N cone=N"
 bool parse_image_line(std::istringstream& words, ManifestEntry& entry) {
     std::string size;
     if (!(words >> entry.scene >> size)) return false;
@@ -70,12 +77,12 @@ bool parse_image_line(std::istringstream& words, ManifestEntry& entry) {
         else if (key == "scene" && is_hex_digest(value)) entry.scene_sha256 = value, seen |= 2;
         else {
             bool known = false;
-            for (int k = 0; k < 4; ++k)
+            for (int k = 0; k < object_kinds; ++k)
                 if (key == object_kind_names[k] && parse_count(value, entry.coverage[std::size_t(k)])) known = true, seen |= 4 << k;
             if (!known) return false;
         }
     }
-    return seen == 63;
+    return seen == (4 << object_kinds) - 1;
 }
 
 }  // namespace
@@ -138,13 +145,13 @@ void write_manifest(const std::string& folder, const Manifest& manifest) {
     text << "# The reference images of the grader, written by `grader-reference --regenerate`.\n"
          << "# Do not edit by hand: the grader checks every image against its line here.\n"
          << "#   image SCENE WIDTHxHEIGHT png=SHA-256-of-the-PNG scene=SHA-256-of-the-scene-definition\n"
-         << "#         none=/sphere=/plane=/box= pixels whose camera ray hits nothing / a sphere / ...\n"
+         << "#         none=/sphere=/plane=/box=/cylinder=/cone= pixels whose camera ray hits nothing / a sphere / ...\n"
          << "format 1\n"
          << "tolerance " << manifest.tolerance << "\n";
     for (const ManifestEntry& e : manifest.entries) {
         text << "image " << e.scene << ' ' << e.width << 'x' << e.height << " png=" << e.png_sha256
              << " scene=" << e.scene_sha256;
-        for (int k = 0; k < 4; ++k) text << ' ' << object_kind_names[k] << '=' << e.coverage[std::size_t(k)];
+        for (int k = 0; k < object_kinds; ++k) text << ' ' << object_kind_names[k] << '=' << e.coverage[std::size_t(k)];
         text << '\n';
     }
     const std::string path = manifest_path(folder);

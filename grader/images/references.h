@@ -14,6 +14,7 @@
 
 #include "core/image.h"
 #include "core/scene.h"
+#include "grader/images/render_check.h"
 
 namespace rt::grader {
 
@@ -28,7 +29,7 @@ struct ManifestEntry {
     int width = 0, height = 0;
     std::string png_sha256;
     std::string scene_sha256;
-    std::array<long long, 4> coverage{};  // pixels: nothing, spheres, planes, boxes
+    std::array<long long, object_kinds> coverage{};  // pixels: nothing, spheres, planes, boxes, cylinders, cones
 };
 
 struct Manifest {

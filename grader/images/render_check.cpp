@@ -18,7 +18,7 @@ struct RowStats {
     long long nan = 0, infinite = 0;
     int bad_row = -1, bad_column = -1;
     Vec3 bad_colour;
-    std::array<long long, 4> coverage{};
+    std::array<long long, object_kinds> coverage{};
 };
 
 // One row, pixel by pixel as rt::trace_pixel does it, keeping the object hit.
@@ -53,7 +53,7 @@ void render_row(const Scene& scene, int i, Image& image, RowStats& stats) {
 void merge(CheckedRender& total, const RowStats& part) {
     total.nan_pixels += part.nan;
     total.infinite_pixels += part.infinite;
-    for (int k = 0; k < 4; ++k) total.coverage[std::size_t(k)] += part.coverage[std::size_t(k)];
+    for (int k = 0; k < object_kinds; ++k) total.coverage[std::size_t(k)] += part.coverage[std::size_t(k)];
     const bool earlier = part.bad_row >= 0 &&
                          (total.first_bad_row < 0 || part.bad_row < total.first_bad_row ||
                           (part.bad_row == total.first_bad_row && part.bad_column < total.first_bad_column));

@@ -11,8 +11,10 @@
 
 namespace rt::grader {
 
-enum ObjectKind { nothing = 0, spheres = 1, planes = 2, boxes = 3 };
-inline constexpr const char* object_kind_names[4] = {"none", "sphere", "plane", "box"};
+// In the order of SceneObject::Shape, after "nothing".
+enum ObjectKind { nothing = 0, spheres = 1, planes = 2, boxes = 3, cylinders = 4, cones = 5 };
+inline constexpr int object_kinds = 6;
+inline constexpr const char* object_kind_names[object_kinds] = {"none", "sphere", "plane", "box", "cylinder", "cone"};
 
 struct CheckedRender {
     Image image;
@@ -20,7 +22,7 @@ struct CheckedRender {
     long long infinite_pixels = 0;  // a channel is +-inf (no NaN)
     int first_bad_row = -1, first_bad_column = -1;  // the first such pixel (row by row)
     Vec3 first_bad_colour;
-    std::array<long long, 4> coverage{};  // pixels whose camera ray hits nothing / a sphere / ...
+    std::array<long long, object_kinds> coverage{};  // pixels whose camera ray hits nothing / a sphere / ...
 };
 
 // Renders at the camera's resolution with `threads` threads (0 = one per core).

@@ -1,5 +1,5 @@
 // The judge's definitions of the exercise contract (core/sphere.h, plane.h,
-// box.h, shading.h). The judge links these instead of any student or
+// box.h, cylinder.h, cone.h, shading.h). The judge links these instead of any student or
 // teacher code: each function sends its inputs to the check's worker and
 // returns the worker's answer. So the checks in grader/checks/ call
 // "the student's function" as they always did, and the student's code runs
@@ -8,6 +8,8 @@
 #include <algorithm>
 
 #include "core/box.h"
+#include "core/cone.h"
+#include "core/cylinder.h"
 #include "core/plane.h"
 #include "core/scene.h"
 #include "core/shading.h"
@@ -70,6 +72,18 @@ double Box::intersect(const Vec3& v, const Vec3& w) const {
     return answer_number(Function::box_intersect, ray_request(*this, v, w));
 }
 Vec3 Box::get_normal(const Vec3& p) const { return answer_vector(Function::box_get_normal, point_request(*this, p)); }
+
+double Cylinder::intersect(const Vec3& v, const Vec3& w) const {
+    return answer_number(Function::cylinder_intersect, ray_request(*this, v, w));
+}
+Vec3 Cylinder::get_normal(const Vec3& p) const {
+    return answer_vector(Function::cylinder_get_normal, point_request(*this, p));
+}
+
+double Cone::intersect(const Vec3& v, const Vec3& w) const {
+    return answer_number(Function::cone_intersect, ray_request(*this, v, w));
+}
+Vec3 Cone::get_normal(const Vec3& p) const { return answer_vector(Function::cone_get_normal, point_request(*this, p)); }
 
 double diffuse_shader(const Vec3& l, const Vec3& n) {
     Writer out;

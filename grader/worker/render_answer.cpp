@@ -51,7 +51,7 @@ RenderAnswer decode_render(std::string_view bytes, int width, int height) {
         throw WireError("the counts of the picture do not add up");
     r.image = Image(width, height);
     // The pixels are what is left: exactly width * height * 3 bytes.
-    const std::size_t header = 1 + 4 + 4 + 8 + 8 + 4 + 4 + 24 + 4 * 8;
+    const std::size_t header = 1 + 4 + 4 + 8 + 8 + 4 + 4 + 24 + object_kinds * 8;
     if (bytes.size() != header + r.image.rgb.size()) throw WireError("the picture has the wrong number of bytes");
     std::copy(bytes.begin() + std::ptrdiff_t(header), bytes.end(), r.image.rgb.begin());
     answer.render = std::move(r);

@@ -27,6 +27,10 @@ std::string_view function_name(Function f) {
         case Function::reflected_direction: return "reflected_direction";
         case Function::reflection_shader: return "reflection_shader";
         case Function::object_shader: return "SceneObject::shader";
+        case Function::cylinder_intersect: return "Cylinder::intersect";
+        case Function::cylinder_get_normal: return "Cylinder::get_normal";
+        case Function::cone_intersect: return "Cone::intersect";
+        case Function::cone_get_normal: return "Cone::get_normal";
     }
     return "?";
 }
@@ -40,6 +44,10 @@ int function_exercise(Function f) {
         case Function::box_get_normal: return 8;
         case Function::reflected_direction: return 9;
         case Function::reflection_shader: return 10;
+        case Function::cylinder_intersect: return 12;
+        case Function::cylinder_get_normal: return 13;
+        case Function::cone_intersect: return 15;
+        case Function::cone_get_normal: return 16;
         default: return 0;
     }
 }
@@ -58,7 +66,9 @@ void Writer::object(const SceneObject& o) {
             using Shape = std::decay_t<decltype(s)>;
             if constexpr (std::is_same_v<Shape, Sphere>) vec(s.m), f64(s.r);
             else if constexpr (std::is_same_v<Shape, Plane>) vec(s.n), f64(s.d);
-            else vec(s.lower), vec(s.upper);
+            else if constexpr (std::is_same_v<Shape, Box>) vec(s.lower), vec(s.upper);
+            else if constexpr (std::is_same_v<Shape, Cylinder>) vec(s.c), vec(s.a), f64(s.r), f64(s.h0), f64(s.h1);
+            else vec(s.apex), vec(s.a), f64(s.angle), f64(s.height);
         },
         o.shape());
 }
@@ -126,6 +136,20 @@ SceneObject Reader::object() {
             case 0: return Sphere(a, f64(), look);
             case 1: return Plane(a, f64(), look);
             case 2: return Box(a, vec(), look);
+            case 3: {
+                const Vec3 axis = vec();
+                const double r = f64(), h0 = f64(), h1 = f64();
+                Cylinder c(a, axis, r, h0, h1, look);
+                c.a = axis;  // the sender's unit axis bit for bit (normalising it again could move an ulp)
+                return c;
+            }
+            case 4: {
+                const Vec3 axis = vec();
+                const double angle = f64(), height = f64();
+                Cone c(a, axis, angle, height, look);
+                c.a = axis;
+                return c;
+            }
             default: break;
         }
     } catch (const WireError&) {

@@ -36,12 +36,16 @@ enum class Function : std::uint8_t {
     reflected_direction,
     reflection_shader,
     object_shader,  // SceneObject::shader, given code in shading.cpp
+    cylinder_intersect,
+    cylinder_get_normal,
+    cone_intersect,
+    cone_get_normal,
 };
-inline constexpr int function_count = 10;
+inline constexpr int function_count = 14;
 
 // "Sphere::intersect", ... as the student knows it; "?" for no function.
 std::string_view function_name(Function f);
-// The exercise a function belongs to (2, 4, 5, 7, 8, 9, 10), 0 for given code.
+// The exercise a function belongs to (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16), 0 for given code.
 int function_exercise(Function f);
 
 struct WireError : std::runtime_error {

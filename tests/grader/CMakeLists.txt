@@ -86,7 +86,8 @@ grader_run("every exercise passes, in German" reference grader-reference 0 all_p
 # work in student/. .ci/run checks that the copy equals student/.
 add_library(grader_pristine_stubs OBJECT
   ${CMAKE_CURRENT_SOURCE_DIR}/stubs/sphere.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/plane.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/box.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/shading.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/box.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/shading.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cylinder.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cone.cpp)
 target_link_libraries(grader_pristine_stubs PUBLIC rt_core)
 if(NOT MSVC)
   target_compile_options(grader_pristine_stubs PRIVATE -Wno-unused-parameter)
@@ -305,7 +306,7 @@ function(render_same_as_brute_force mutant file scene)
   set(program render-mutant-${mutant})
   add_executable(${program} ${PROJECT_SOURCE_DIR}/tools/render/render.cpp ${CMAKE_CURRENT_SOURCE_DIR}/mutants/${mutant}/${file})
   target_compile_options(${program} PRIVATE $<$<NOT:$<CXX_COMPILER_ID:MSVC>>:-Wno-unused-parameter>)
-  foreach(part IN ITEMS sphere plane box shading)
+  foreach(part IN LISTS RT_EXERCISE_PARTS)
     if(NOT part STREQUAL replaced)
       target_link_libraries(${program} PRIVATE grader_reference_${part})
     endif()

@@ -5,16 +5,20 @@
 
 What it checks (every failure names the sheet and the line):
   - every sheet NN-*.md exists in both languages, with the same exercise numbers
-    ("## Exercise N" / "## Aufgabe N"); each exercise 1-10 appears exactly once
-    per language; each sheet with exercises has a solutions file in both
-    languages with the same numbers; student sheets do not link to solutions;
+    ("## Exercise N" / "## Aufgabe N"); each exercise 1-N appears exactly once
+    per language, where N is the highest exercise number of the code exercises
+    in the stubs and of the sheets of every language (so the numbers come from
+    the sheets and stubs: 1-16 with sheet 10); each sheet with exercises has a
+    solutions file in both languages with the same numbers; student sheets do
+    not link to solutions;
   - every link and image (Markdown and <img>) resolves to a file, and every
     #anchor to a heading of that file;
   - every file path, function and render/grader command named in inline code
     or shell blocks exists: paths in the repository, functions in its C++
     sources (or defined in a code block of the same sheet), scenes in
     exercises/scenes/, grader exercise numbers in the code exercises of the
-    student stubs, and the grader itself (grader/, and its CMake target when
+    student stubs (any other number of the course is a pen-and-paper
+    exercise, and the grader refuses it), and the grader itself (grader/, and its CMake target when
     grader/CMakeLists.txt exists);
   - each code exercise's section names the stub's file, function and exact
     signature (read from the "Exercise N" comments in student/*.cpp), the
@@ -56,6 +60,8 @@ KEYWORDS = {"if", "for", "while", "switch", "return", "sizeof", "catch", "else",
 BUILD_PATHS = {"build", "build/bin", "build/bin/Release", "build/main.png"}
 # What the programs write when they run (the grader's folder of pictures and its page).
 OUTPUT_PATHS = {"grader-output", "grader-output/index.html"}
+# "## Exercise N" or "## Aufgabe N" (also ###), in either language.
+EXERCISE_HEADING = re.compile(r"#{2,3}\s+(%s)\s+(\d+)\b" % "|".join(LANGS.values()))
 CPP_DIRS = ("core", "student", "reference", "tools", "exercises/scenes", "grader")
 
 
@@ -70,6 +76,26 @@ class Checker:
         self.scenes = set(re.findall(r"RT_SCENE\(\s*(\w+)\s*,", self.sources))
         self.stubs = self._read_stubs()
         self.code_exercises = set(self.stubs)
+        self.course = range(1, 1)  # the exercise numbers 1-N, set by set_course() before the sheets are read
+
+    def set_course(self, sheets):
+        """The exercises of the course are 1-N: N is the highest number of a code
+        exercise in the stubs or of a heading that the sheets of every language
+        have. A number in the sheets of one language only (a typo) does not widen
+        the course; it is reported as an exercise the course does not have."""
+        found = []
+        for by_number in sheets.values():
+            numbers = set()
+            for paths in by_number.values():
+                for path in paths:
+                    numbers |= set(heading_numbers(path.read_text(encoding="utf-8").splitlines()))
+            found.append(numbers)
+        shared = set.intersection(*found) if found else set()
+        top = max(set(self.code_exercises) | shared, default=0)
+        self.course = range(1, top + 1)
+
+    def course_text(self):
+        return f"{self.course.start}-{self.course.stop - 1}" if self.course else "none"
 
     def check_option_lists(self):
         """The options this checker accepts must still be options of the programs."""
@@ -175,8 +201,8 @@ class Checker:
         word = LANGS[lang]
         numbers = []
         for number, line in enumerate(lines, 1):
-            m = re.match(r"#{2,3}\s+(\w+)\s+(\d+)\b", line)
-            if m and m.group(1) in LANGS.values():
+            m = EXERCISE_HEADING.match(line)
+            if m:
                 if m.group(1) != word:
                     self.error(f"{name}:{number}", f"heading '{m.group(1)}' in a sheet that should say '{word}'")
                 numbers.append(int(m.group(2)))
@@ -422,8 +448,8 @@ class Checker:
                     self.error(where, f"'{line}': --lang is en or de")
             elif re.fullmatch(r"(?:ex)?0*(\d+)", a):
                 n = int(re.fullmatch(r"(?:ex)?0*(\d+)", a).group(1))
-                if n not in range(1, 11):
-                    self.error(where, f"'{line}': there is no exercise {n} (the exercises are 1-10)")
+                if n not in self.course:
+                    self.error(where, f"'{line}': there is no exercise {n} (the exercises are {self.course_text()})")
                 elif n not in self.code_exercises:
                     self.error(where, f"'{line}': exercise {n} is a pen-and-paper exercise; the grader "
                                       f"checks {sorted(self.code_exercises)}")
@@ -480,6 +506,11 @@ class Checker:
                 self.error(where, f"{word} {n}: the section shows no reference picture from grader/references/")
 
 
+def heading_numbers(lines):
+    """The numbers of the exercise headings ("## Exercise N", "## Aufgabe N") of a sheet."""
+    return [int(m.group(2)) for line in lines if (m := EXERCISE_HEADING.match(line))]
+
+
 def first_difference(a, b):
     al, bl = a.splitlines(), b.splitlines()
     for k in range(max(len(al), len(bl))):
@@ -509,6 +540,7 @@ def main(argv):
     c.check_option_lists()
     sheets = {lang: sheets_by_number(repo / "exercises" / lang) for lang in LANGS}
     solutions = {lang: sheets_by_number(repo / "exercises" / lang / "solutions") for lang in LANGS}
+    c.set_course(sheets)
 
     for lang in LANGS:
         if not sheets[lang]:
@@ -532,11 +564,11 @@ def main(argv):
                     f"exercise numbers {numbers['de'][nn]} differ from the English sheet's {numbers['en'][nn]}")
     for lang in LANGS:
         every = [n for nn in sorted(numbers[lang]) for n in numbers[lang][nn]]
-        for n in range(1, 11):
+        for n in c.course:
             if every.count(n) != 1:
                 c.error(f"exercises/{lang}", f"exercise {n} appears {every.count(n)} times in the sheets (must be once)")
-        for n in sorted(set(every) - set(range(1, 11))):
-            c.error(f"exercises/{lang}", f"there is no exercise {n} in the course (1-10)")
+        for n in sorted(set(every) - set(c.course)):
+            c.error(f"exercises/{lang}", f"there is no exercise {n} in the course ({c.course_text()})")
 
     # solutions: one file per sheet with exercises, same numbers, in both languages
     for lang in LANGS:
@@ -574,7 +606,7 @@ def main(argv):
             print(f"  {e}")
         return 1
     count = sum(len(v) for v in sheets.values()) + sum(len(v) for v in solutions.values())
-    print(f"sheets ok: {count} files in {len(LANGS)} languages, exercises 1-10, "
+    print(f"sheets ok: {count} files in {len(LANGS)} languages, exercises {c.course_text()}, "
           f"code exercises {sorted(c.code_exercises)}")
     return 0
 
