@@ -203,7 +203,8 @@ endif()
 if(RT_EXERCISE_TESTS)
   enable_testing()
   foreach(exercise IN ITEMS "2 Sphere::intersect" "4 Sphere::get_normal" "5 diffuse_shader" "7 Plane::intersect"
-                            "8 Box::get_normal" "9 reflected_direction" "10 reflection_shader")
+                            "8 Box::get_normal" "9 reflected_direction" "10 reflection_shader"
+                            "12 Cylinder::intersect" "13 Cylinder::get_normal" "15 Cone::intersect" "16 Cone::get_normal")
     separate_arguments(parts UNIX_COMMAND "${exercise}")
     list(GET parts 0 number)
     list(GET parts 1 function)

@@ -20,10 +20,10 @@ const std::vector<Exercise>& exercises() {
         // direction (9) too.
         {10, "ex10", "reflection_shader", "shading.cpp", {"example5", "main"}, {5, 8, 9}, 7},
         // Sheet 10 (the tutorial's chapter 4): cylinders and cones.
-        {12, "ex12", "Cylinder::intersect", "cylinder.cpp", {"cylinder_cone"}, {}, 10},
-        {13, "ex13", "Cylinder::get_normal", "cylinder.cpp", {"cylinder_cone"}, {}, 10},
-        {15, "ex15", "Cone::intersect", "cone.cpp", {"cylinder_cone"}, {}, 10},
-        {16, "ex16", "Cone::get_normal", "cone.cpp", {"cylinder_cone"}, {}, 10},
+        {12, "ex12", "Cylinder::intersect", "cylinder.cpp", {"cylinder_cone"}, {}, 10, false},
+        {13, "ex13", "Cylinder::get_normal", "cylinder.cpp", {"cylinder_cone"}, {}, 10, false},
+        {15, "ex15", "Cone::intersect", "cone.cpp", {"cylinder_cone"}, {}, 10, false},
+        {16, "ex16", "Cone::get_normal", "cone.cpp", {"cylinder_cone"}, {}, 10, false},
     };
     return list;
 }

@@ -21,6 +21,10 @@ struct Exercise {
     std::vector<std::string_view> scenes;  // the image checks (SPEC.md's table)
     std::vector<int> unit_needs;     // exercises whose code the unit checks call too
     int sheet = 0;                   // the sheet that teaches it (exercises/en/NN-*.md)
+    // Whether it counts towards the score unless the teacher's points file
+    // says otherwise: sheet 10's exercises (the tutorial's chapter 4) are an
+    // extension a teacher switches on; they are graded and shown either way.
+    bool counts_by_default = true;
 };
 
 struct GradedScene {

@@ -77,10 +77,11 @@ void list_exercises() {
     for (const Exercise& e : exercises()) {
         std::string scenes;
         for (std::string_view s : e.scenes) scenes += (scenes.empty() ? "" : ", ") + std::string(s);
-        std::printf("  %2d  %-20s %-12s %s\n      %s · %s\n", e.number, std::string(e.function).c_str(),
-                    std::string(e.file).c_str(), tr(std::string(e.id) + ".title").c_str(),
-                    tr("ui.list_sheet", {{"sheet", std::to_string(e.sheet)}}).c_str(),
-                    tr("ui.list_images", {{"scenes", scenes}}).c_str());
+        std::string where = tr("ui.list_sheet", {{"sheet", std::to_string(e.sheet)}}) + " · " +
+                            tr("ui.list_images", {{"scenes", scenes}});
+        if (!e.counts_by_default) where += " · " + tr("ui.list_optional");
+        std::printf("  %2d  %-21s %-13s %s\n      %s\n", e.number, std::string(e.function).c_str(),
+                    std::string(e.file).c_str(), tr(std::string(e.id) + ".title").c_str(), where.c_str());
     }
     std::string theory;
     for (int n : theory_exercises()) theory += (theory.empty() ? "" : ", ") + std::to_string(n);

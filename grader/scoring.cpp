@@ -61,7 +61,10 @@ PointsPolicy policy_in_force;
 
 ExercisePoints PointsPolicy::of(int exercise) const {
     const auto found = exercises.find(exercise);
-    return found == exercises.end() ? ExercisePoints{} : found->second;
+    if (found != exercises.end()) return found->second;
+    ExercisePoints defaults;
+    if (const Exercise* e = find_exercise(exercise)) defaults.counts = e->counts_by_default;
+    return defaults;
 }
 
 const PointsPolicy& points_policy() { return policy_in_force; }
@@ -89,7 +92,6 @@ PointsPolicy read_points(const std::string& path) {
         if (std::fabs(x * point_parts - std::round(x * point_parts)) > 1e-9) throw bad(where + " must be a multiple of 1/64");
         return x;
     };
-    static const std::set<int> numbers = {2, 4, 5, 7, 8, 9, 10};
     if (j.contains("exercises")) {
         if (!j["exercises"].is_object()) throw bad("\"exercises\" must be an object: {\"2\": {\"points\": 10, \"pictures\": 4}, ...}");
         for (const auto& [key, value] : j["exercises"].items()) {
@@ -98,7 +100,8 @@ PointsPolicy read_points(const std::string& path) {
                 n = std::stoi(key);
             } catch (const std::exception&) {
             }
-            if (!numbers.count(n)) throw bad("\"" + key + "\" is not a code exercise (2, 4, 5, 7, 8, 9, 10)");
+            if (find_exercise(n) == nullptr)
+                throw bad("\"" + key + "\" is not a code exercise (" + code_exercise_list() + ")");
             ExercisePoints e;
             if (value.contains("points")) e.points = amount(value["points"], "exercise " + key + ": points");
             if (value.contains("pictures")) e.pictures = amount(value["pictures"], "exercise " + key + ": pictures");

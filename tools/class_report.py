@@ -14,10 +14,16 @@ import json
 import re
 from pathlib import Path
 
-EXERCISES = (2, 4, 5, 7, 8, 9, 10)
-SCENES = ("example1", "example2", "example3", "example4", "example5", "main")
+ALL_EXERCISES = (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16)
+COUNTED_BY_DEFAULT = (2, 4, 5, 7, 8, 9, 10)  # sheet 10's count where the points file says so
+# The columns of the report and the most a student can get: tools/grader-class
+# sets them from the points file.
+EXERCISES = COUNTED_BY_DEFAULT
+MAX_POINTS = 70.0
+SCENES = ("example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone")
 TITLES = {2: "Sphere::intersect", 4: "Sphere::get_normal", 5: "diffuse_shader", 7: "Plane::intersect",
-          8: "Box::get_normal", 9: "reflected_direction", 10: "reflection_shader"}
+          8: "Box::get_normal", 9: "reflected_direction", 10: "reflection_shader", 12: "Cylinder::intersect",
+          13: "Cylinder::get_normal", 15: "Cone::intersect", 16: "Cone::get_normal"}
 
 STYLE = """
 body { font-family: system-ui, sans-serif; font-size: 20px; margin: 1.5em; color: #222; background: #fff; }
@@ -86,6 +92,8 @@ def mistakes(out, rows):
             if not key or extra.get("outcome") == "blocked" or extra.get("not_implemented"):
                 continue  # a stub is no mistake: counted as "not started" instead
             number = int(tag[2:])
+            if number not in found:
+                continue  # an exercise that does not count for this class
             text, who = found[number].setdefault(key, [hint_text(test.get("output", "")), set()])
             who.add(row["student"])
             if not text:
@@ -102,7 +110,7 @@ def not_implemented(out, rows):
             continue
         for test in json.loads(results.read_text(encoding="utf-8")).get("tests", []):
             tag = test.get("tags", [""])[0]
-            if tag.startswith("ex") and test.get("extra_data", {}).get("not_implemented"):
+            if tag.startswith("ex") and test.get("extra_data", {}).get("not_implemented") and int(tag[2:]) in found:
                 found[int(tag[2:])].add(row["student"])
     return found
 
@@ -125,7 +133,7 @@ def write_report(out, rows, seed, repo):
         for n in EXERCISES:
             value = row[f"ex{n:02d}"]
             parts.append(f"<td class=\"{cell_class(value, 10)}\" data-exercise=\"{n}\">{points(value)}</td>")
-        parts.append(f"<td class=\"{cell_class(row['total'], 70)}\" data-total=\"1\">{points(row['total'])}</td>"
+        parts.append(f"<td class=\"{cell_class(row['total'], MAX_POINTS)}\" data-total=\"1\">{points(row['total'])}</td>"
                      f"<td class=\"status\">{esc(row['status'])}</td></tr>")
     parts.append("</table>")
 
@@ -152,7 +160,7 @@ def write_report(out, rows, seed, repo):
     for row in rows:
         name = row["student"]
         folder = out / name
-        parts.append(f"<div class=\"student\" id=\"student-{esc(name)}\"><h3>{esc(name)}: {points(row['total'])} of 70</h3>"
+        parts.append(f"<div class=\"student\" id=\"student-{esc(name)}\"><h3>{esc(name)}: {points(row['total'])} of {points(MAX_POINTS)}</h3>"
                      f"<p class=\"who\">{esc(row['status'])}</p>")
         compiler = folder / "compiler.txt"
         if compiler.exists():

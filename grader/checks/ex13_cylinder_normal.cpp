@@ -80,9 +80,9 @@ TEST_SUITE("ex13") {
     }
 
     TEST_CASE("ex13.lids") {
-        expect_normal(sheet_cylinder, {5, 0, 2}, {0, 0, 1}, Where::lid);
         expect_normal(sheet_cylinder, {5.5, 0.5, 2}, {0, 0, 1}, Where::lid);
         expect_normal(sheet_cylinder, {4.4, 0.2, 0}, {0, 0, -1}, Where::lid);
+        expect_normal(sheet_cylinder, {5, 0, 2}, {0, 0, 1}, Where::lid);  // the centre, on the axis
     }
 
     TEST_CASE("ex13.tilted") {

@@ -26,9 +26,8 @@ std::string_view diagnose(const Cone& s, const Vec3& p, const Vec3& got, const V
     const Vec3 across = d - dot(d, s.a) * s.a;
     if (norm(across) > 0.0) {
         const Vec3 u = normalize(across);
-        if (where == Where::base && (close(unit, std::cos(s.angle) * u - std::sin(s.angle) * s.a, 1e-6) ||
-                                     close(unit, u, 1e-6)))
-            return "ex16.hint.base";
+        // On the base, any normal that leans away from the axis is a side's normal.
+        if (where == Where::base && dot(unit, u) > 1e-3) return "ex16.hint.base";
         if (where == Where::side && close(unit, u, 1e-6)) return "ex16.hint.not_tilted";
         if (where == Where::side && close(unit, std::cos(s.angle) * u + std::sin(s.angle) * s.a, 1e-6))
             return "ex16.hint.tilted_wrong_way";
@@ -87,8 +86,9 @@ TEST_SUITE("ex16") {
     }
 
     TEST_CASE("ex16.base") {
-        expect_normal(sheet_cone, {5, 0, 0}, {0, 0, -1}, Where::base);
         expect_normal(sheet_cone, {6, 0.5, 0}, {0, 0, -1}, Where::base);
+        expect_normal(sheet_cone, {4.2, -1.1, 0}, {0, 0, -1}, Where::base);
+        expect_normal(sheet_cone, {5, 0, 0}, {0, 0, -1}, Where::base);  // the centre, on the axis
     }
 
     TEST_CASE("ex16.other_angles") {

@@ -686,6 +686,8 @@ const std::vector<CatalogueEntry>& catalogue() {
          "«{text}» ist keine Aufgabe: die Programmieraufgaben sind {list} (auch ex02, ex04, ... geschrieben)"},
         {"ui.list_and", " and ", " und "},
         {"ui.list_sheet", "sheet {sheet}", "Blatt {sheet}"},
+        {"ui.list_optional", "counts only where the teacher's points file says so (grader/points-chapter4.json)",
+         "zählt nur, wo die Punktedatei der Lehrperson es sagt (grader/points-chapter4.json)"},
         {"ui.error.bad_language", "--lang expects en or de, got '{value}'", "--lang erwartet en oder de, erhalten «{value}»"},
         {"ui.error.unknown_option", "unknown option '{option}'", "unbekannte Option «{option}»"},
         {"ui.usage",

@@ -26,8 +26,8 @@ double Cone::intersect(const Vec3& v, const Vec3& w) const {
             const double t = (-qb + sign * std::sqrt(discriminant)) / (2.0 * qa);
             const Vec3 x = e + t * w;  // from the apex
             const double h = dot(x, a);
-            const Vec3 n = get_normal(x + apex);
-            if (t > 0.0 && t < best && h >= 0.0 && h <= height && dot(w, n) < 0.0) best = t;
+            const Vec3 outward = k * x - h * a;  // the side's outward normal, not yet of length 1
+            if (t > 0.0 && t < best && h >= 0.0 && h <= height && dot(w, outward) < 0.0) best = t;
         }
     }
 

@@ -80,6 +80,9 @@ grader_run("every exercise passes" reference grader-reference 0 all_pass SCORE 7
   REGEX "Sphere::intersect +14/14 +1/1 +passed")
 grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
   REGEX "Alle hier geprüften Aufgaben sind bestanden")
+# Sheet 10's exercises count once the teacher's points file says so: 110 points.
+grader_run("every exercise passes, sheet 10 counting" reference grader-reference 0 all_pass SCORE 110
+  ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "Cylinder::intersect +14/14 +1/1 +passed")
 
 # The pristine stubs, exactly as a student gets them: a committed copy
 # (stubs/), so that the suite says the same before and after a student's
@@ -96,6 +99,8 @@ rt_add_worker(worker-stubs grader_pristine_stubs)
 set_target_properties(worker-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
 grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs SCORE 0 VALIDATE "${validate}"
   REGEX "2 Sphere::intersect +[0-9]+/14 +0/1 +not implemented yet")
+grader_run("every code exercise fails, sheet 10 counting" stubs worker-stubs 1 stubs SCORE 0
+  ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "16 Cone::get_normal +[0-9]+/6 +0/1 +not implemented yet")
 
 # ---- fixtures -----------------------------------------------------------------------------
 # grader_fixture(KIND NAME FILE ...): KIND mutant (fails at EXERCISE with HINT),
@@ -176,6 +181,31 @@ grader_fixture(alternative ex09_projection shading.cpp)
 grader_fixture(alternative ex09_reversed_sum shading.cpp)
 grader_fixture(alternative ex10_isinf_test shading.cpp)
 grader_fixture(alternative ex10_inline_projection shading.cpp)
+
+# Sheet 10: cylinders (12, 13) and cones (15, 16). Each mutant file has the
+# other exercise of its file right, so that only its own exercise fails.
+grader_fixture(mutant ex12_no_height_test cylinder.cpp EXERCISE 12 HINT ex12.hint.height)
+grader_fixture(mutant ex12_no_lids cylinder.cpp EXERCISE 12 HINT ex12.hint.lids)
+grader_fixture(mutant ex12_not_across cylinder.cpp EXERCISE 12 HINT ex12.hint.not_across)
+grader_fixture(mutant ex12_no_outside_test cylinder.cpp EXERCISE 12 HINT ex12.hint.inside)
+grader_fixture(mutant ex13_no_lids cylinder.cpp EXERCISE 13 HINT ex13.hint.lids)
+grader_fixture(mutant ex13_not_across cylinder.cpp EXERCISE 13 HINT ex13.hint.not_across)
+grader_fixture(mutant ex13_inward cylinder.cpp EXERCISE 13 HINT ex13.hint.inward)
+grader_fixture(mutant ex13_not_normalised cylinder.cpp EXERCISE 13 HINT ex13.hint.not_normalised)
+grader_fixture(mutant ex15_mirror_cone cone.cpp EXERCISE 15 HINT ex15.hint.mirror_cone)
+grader_fixture(mutant ex15_no_base cone.cpp EXERCISE 15 HINT ex15.hint.base)
+grader_fixture(mutant ex15_cos_not_squared cone.cpp EXERCISE 15 HINT ex15.hint.cos_squared)
+grader_fixture(mutant ex15_no_outside_test cone.cpp EXERCISE 15 HINT ex15.hint.inside)
+grader_fixture(mutant ex16_not_tilted cone.cpp EXERCISE 16 HINT ex16.hint.not_tilted)
+grader_fixture(mutant ex16_no_base cone.cpp EXERCISE 16 HINT ex16.hint.base)
+grader_fixture(mutant ex16_tilted_wrong_way cone.cpp EXERCISE 16 HINT ex16.hint.tilted_wrong_way)
+grader_fixture(mutant ex16_inward cone.cpp EXERCISE 16 HINT ex16.hint.inward)
+grader_fixture(alternative cylinder_plain cylinder.cpp)
+grader_fixture(alternative ex12_slabs cylinder.cpp)
+grader_fixture(alternative ex13_cross_product cylinder.cpp)
+grader_fixture(alternative cone_plain cone.cpp)
+grader_fixture(alternative ex15_tangent cone.cpp)
+grader_fixture(alternative ex16_geometric cone.cpp)
 
 grader_fixture(fault segfault box.cpp EXERCISE 8 OUTCOME crashed
   REGEX "Box::get_normal .*CRASHED.*SIGSEGV")
@@ -394,12 +424,12 @@ grader_cli("help in German" grader 0 "Aufruf: grader" ARGS --help --lang de)
 grader_cli("version" grader 0 "^grader [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version)
 grader_cli("teacher version" grader-reference 0 "^grader-reference [0-9]+[.][0-9]+" ARGS --version)
 grader_cli("teacher help" grader-reference 0 "--regenerate" ARGS --help)
-grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*Exercises 1, 3, 6 are theory" ARGS --list)
+grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*16  Cone::get_normal.*Exercises 1, 3, 6, 11, 14 are theory" ARGS --list)
 grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +14/14 +1/1 +passed\n\n" ARGS ex02)
 grader_cli("several exercises" grader-reference 0
   "\n +2 Sphere::intersect[^\n]*\n +5 diffuse_shader[^\n]*\n +7 Plane::intersect[^\n]*passed\n\n" ARGS 2 5 7)
 grader_cli("theory exercise" grader 2 "exercise 3 is a theory exercise" ARGS 3)
-grader_cli("unknown exercise" grader 2 "'12' is not an exercise" ARGS 12)
+grader_cli("unknown exercise" grader 2 "'17' is not an exercise: the code exercises are 2, 4, 5, 7, 8, 9, 10, 12, 13, 15 and 16" ARGS 17)
 grader_cli("unknown option" grader 2 "unknown option '--colour'" ARGS --colour)
 grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
 grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """run_autograder's helper: the submission's files, and results.json for what stops the grading.
 
-    write_results.py prepare SUBMISSION STUDENT_DIR RESULTS      copy the four files; 1 if they are not all there
+    write_results.py prepare SUBMISSION STUDENT_DIR RESULTS      copy the files; 1 if one of the four of sheets 3-7 is missing
     write_results.py compile_error BUILD_LOG RESULTS             0 points, the compiler's messages shown
     write_results.py grading_error TEXT RESULTS                  0 points, a grading error
 
@@ -13,7 +13,11 @@ import shutil
 import sys
 from pathlib import Path
 
-FILES = ("sphere.cpp", "plane.cpp", "box.cpp", "shading.cpp")
+REQUIRED = ("sphere.cpp", "plane.cpp", "box.cpp", "shading.cpp")
+# Sheet 10 (exercises 12-16): a submission without them keeps the stubs of
+# STUDENT_DIR, so those exercises score 0 and the rest is graded as usual.
+OPTIONAL = ("cylinder.cpp", "cone.cpp")
+FILES = REQUIRED + OPTIONAL
 
 
 def write(results, output, extra):
@@ -24,15 +28,18 @@ def write(results, output, extra):
 
 def prepare(submission, student, results):
     submitted = {p.name: p for p in Path(submission).rglob("*.cpp")}
-    missing = [f for f in FILES if f not in submitted]
+    missing = [f for f in REQUIRED if f not in submitted]
     extra = sorted(set(submitted) - set(FILES))
     if missing:
-        write(results, "Your submission lacks " + ", ".join(missing) + ". Hand in the four files " + ", ".join(FILES) +
+        write(results, "Your submission lacks " + ", ".join(missing) + ". Hand in the four files " + ", ".join(REQUIRED) +
               " (the ones in your student/ folder)." + (" These were not used: " + ", ".join(extra) + "." if extra else ""),
               {"grading_error": {"kind": "submission", "text": "missing " + ", ".join(missing)}})
         return 1
     for name in FILES:
-        shutil.copyfile(submitted[name], Path(student) / name)
+        if name in submitted:
+            shutil.copyfile(submitted[name], Path(student) / name)
+        else:
+            print(f"{name} was not handed in: its exercises (sheet 10) are graded with the unchanged stub.")
     if extra:
         print("These files were not used (only " + ", ".join(FILES) + " are graded): " + ", ".join(extra))
     return 0
