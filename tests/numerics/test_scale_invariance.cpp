@@ -1,4 +1,4 @@
-// Every tutorial scene renders the same image when all its lengths are
+// Every graded scene renders the same image when all its lengths are
 // multiplied by S (1e-6 ... 1e6) or when it is moved far from the origin:
 // at most 0.01 % of the pixels may differ (render --scale S --offset X,Y,Z).
 // At 160 x 120 to keep the suite fast; bench/numerics renders 640 x 480.
@@ -36,8 +36,8 @@ rt::Image render_small(rt::Scene scene) {
 }  // namespace
 
 TEST_SUITE("numerics: scale invariance") {
-    TEST_CASE("the six scenes look the same at every scale and far from the origin") {
-        for (const std::string name : {"example1", "example2", "example3", "example4", "example5", "main"}) {
+    TEST_CASE("the graded scenes look the same at every scale and far from the origin") {
+        for (const std::string name : {"example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone"}) {
             const rt::SceneInfo* info = rt::find_scene(name);
             REQUIRE(info != nullptr);
             const rt::Scene scene = info->make({});
@@ -61,7 +61,7 @@ TEST_SUITE("numerics: scale invariance") {
         // image is allowed to be wrong there, but never NaN and never a crash.
         // Where even the camera's direction cannot be computed, the scene is
         // refused with a SceneError that says so.
-        for (const std::string name : {"example3", "example4", "example5", "main"}) {
+        for (const std::string name : {"example3", "example4", "example5", "main", "cylinder_cone"}) {
             const rt::Scene scene = rt::find_scene(name)->make({});
             for (const double scale : {1e-300, 1e-200, 1e-160, 1e160, 1e200, 1e300}) {
                 CAPTURE(name);
