@@ -103,13 +103,21 @@ target_link_libraries(rt_naive_student PUBLIC rt_core)
 endif()
 
 cmake_path(ABSOLUTE_PATH STUDENT_DIR BASE_DIRECTORY ${PROJECT_SOURCE_DIR} NORMALIZE OUTPUT_VARIABLE RT_STUDENT_PATH)
+# Sheet 10's files are optional in a student's folder: without them the
+# course's own stubs stand in (their exercises are then not implemented).
+set(RT_OPTIONAL_EXERCISE_FILES cylinder.cpp cone.cpp)
+set(RT_STUDENT_SOURCES "")
 foreach(file IN LISTS RT_EXERCISE_FILES)
-  if(NOT EXISTS ${RT_STUDENT_PATH}/${file})
+  if(EXISTS ${RT_STUDENT_PATH}/${file})
+    list(APPEND RT_STUDENT_SOURCES ${RT_STUDENT_PATH}/${file})
+  elseif(file IN_LIST RT_OPTIONAL_EXERCISE_FILES AND EXISTS ${PROJECT_SOURCE_DIR}/student/${file})
+    message(STATUS "STUDENT_DIR=${STUDENT_DIR} has no ${file}: the course's stub student/${file} stands in")
+    list(APPEND RT_STUDENT_SOURCES ${PROJECT_SOURCE_DIR}/student/${file})
+  else()
     message(FATAL_ERROR "STUDENT_DIR=${STUDENT_DIR}: ${RT_STUDENT_PATH}/${file} does not exist. "
-                        "The folder must hold ${RT_EXERCISE_FILES}.")
+                        "The folder must hold ${RT_EXERCISE_FILES} (the last two, of sheet 10, may be left out).")
   endif()
 endforeach()
-list(TRANSFORM RT_EXERCISE_FILES PREPEND ${RT_STUDENT_PATH}/ OUTPUT_VARIABLE RT_STUDENT_SOURCES)
 # The student's files see only the contract: a copy of core/'s headers is
 # their one include folder (not the project folder, where reference/ and
 # the grader live), and tools/check_student_includes.cmake refuses a file
