@@ -1,5 +1,6 @@
 #include "grader/program.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -155,8 +156,14 @@ int grade_and_report(const Options& o, const char* argv0, bool teacher) {
         }
         // What the exit status says (GitHub Classroom scores each exercise by
         // it): every check that counts passes; one that waits for another
-        // exercise, left out of the score, does not fail this one.
-        status = report.judged_passed() ? 0 : 1;
+        // exercise, left out of the score, does not fail this one. An
+        // exercise that does not count (sheet 10 by default) is shown but
+        // decides the status only where it was asked for by number.
+        status = 0;
+        for (const ExerciseResult& e : report.exercises) {
+            const bool asked = std::find(o.exercises.begin(), o.exercises.end(), e.exercise->number) != o.exercises.end();
+            if (!e.judged_passed() && (asked || points_policy().of(e.exercise->number).counts)) status = 1;
+        }
         if (!report.errors.empty()) status = 2;  // stale references: the grade cannot be trusted
     }
     if (!o.robustness) return write_report_files(o, &report, {}) ? status : 2;
