@@ -73,7 +73,7 @@ target_link_libraries(rt_core PRIVATE PNG::PNG ZLIB::ZLIB)
 # ---- the two implementations of the exercise contract -------------------------
 # OBJECT libraries: their definitions go straight into each program, so the
 # core's calls to Sphere::intersect & co. always find them.
-set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp cylinder.cpp cone.cpp)
+set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp cylinder.cpp cone.cpp transformed.cpp)
 list(TRANSFORM RT_EXERCISE_FILES REPLACE "\\.cpp$" "" OUTPUT_VARIABLE RT_EXERCISE_PARTS)  # sphere plane ...
 
 # The student edition (tools/make-student-edition) has no reference/: then
@@ -103,9 +103,9 @@ target_link_libraries(rt_naive_student PUBLIC rt_core)
 endif()
 
 cmake_path(ABSOLUTE_PATH STUDENT_DIR BASE_DIRECTORY ${PROJECT_SOURCE_DIR} NORMALIZE OUTPUT_VARIABLE RT_STUDENT_PATH)
-# Sheet 10's files are optional in a student's folder: without them the
-# course's own stubs stand in (their exercises are then not implemented).
-set(RT_OPTIONAL_EXERCISE_FILES cylinder.cpp cone.cpp)
+# The files of sheets 10 and 11 are optional in a student's folder: without
+# them the course's own stubs stand in (their exercises are then not implemented).
+set(RT_OPTIONAL_EXERCISE_FILES cylinder.cpp cone.cpp transformed.cpp)
 set(RT_STUDENT_SOURCES "")
 foreach(file IN LISTS RT_EXERCISE_FILES)
   if(EXISTS ${RT_STUDENT_PATH}/${file})
@@ -115,7 +115,7 @@ foreach(file IN LISTS RT_EXERCISE_FILES)
     list(APPEND RT_STUDENT_SOURCES ${PROJECT_SOURCE_DIR}/student/${file})
   else()
     message(FATAL_ERROR "STUDENT_DIR=${STUDENT_DIR}: ${RT_STUDENT_PATH}/${file} does not exist. "
-                        "The folder must hold ${RT_EXERCISE_FILES} (the last two, of sheet 10, may be left out).")
+                        "The folder must hold ${RT_EXERCISE_FILES} (those of sheets 10 and 11, ${RT_OPTIONAL_EXERCISE_FILES}, may be left out).")
   endif()
 endforeach()
 # The student's files see only the contract: a copy of core/'s headers is
@@ -166,7 +166,7 @@ message(STATUS "Student code: ${RT_STUDENT_PATH}")
 # and `random` for the checks that need many objects); the grader and its
 # workers link only these. rt_scenes holds every other scene file, yours too;
 # `render` and `render-reference` link both (RT_ALL_SCENES).
-set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random cylinder_cone)
+set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random cylinder_cone affine)
 set(RT_GRADED_SCENE_SOURCES "")
 foreach(name IN LISTS RT_GRADED_SCENE_NAMES)
   list(APPEND RT_GRADED_SCENE_SOURCES ${PROJECT_SOURCE_DIR}/exercises/scenes/${name}.cpp)
@@ -212,7 +212,8 @@ if(RT_EXERCISE_TESTS)
   enable_testing()
   foreach(exercise IN ITEMS "2 Sphere::intersect" "4 Sphere::get_normal" "5 diffuse_shader" "7 Plane::intersect"
                             "8 Box::get_normal" "9 reflected_direction" "10 reflection_shader"
-                            "12 Cylinder::intersect" "13 Cylinder::get_normal" "15 Cone::intersect" "16 Cone::get_normal")
+                            "12 Cylinder::intersect" "13 Cylinder::get_normal" "15 Cone::intersect" "16 Cone::get_normal"
+                            "18 Transformed::intersect" "19 Transformed::get_normal")
     separate_arguments(parts UNIX_COMMAND "${exercise}")
     list(GET parts 0 number)
     list(GET parts 1 function)

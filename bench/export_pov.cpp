@@ -59,6 +59,14 @@ struct Writer {
         write_look(out, c);
         out << "}\n";
     }
+    void operator()(const rt::Transformed& t) const {
+        // POV-Ray maps a point as a row vector, x' = x M + m3: M's rows are A's columns.
+        out << "object {\n";
+        std::visit(*this, t.shape->shape());
+        out << "  matrix <";
+        for (int i = 0; i < 3; ++i) out << t.A(0, i) << ", " << t.A(1, i) << ", " << t.A(2, i) << ", ";
+        out << t.b.x << ", " << t.b.y << ", " << t.b.z << ">\n}\n";
+    }
     void operator()(const rt::Plane& p) const {
         // n·x + d = 0  <=>  (n/|n|)·x = -d/|n|
         out << "plane { " << pov(rt::normalize(p.n)) << ", " << -p.d / rt::norm(p.n) << '\n';

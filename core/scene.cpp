@@ -42,6 +42,11 @@ struct Transformer {
     SceneObject operator()(const Cone& c) const {
         return Cone(point(c.apex), c.a, c.angle, s * c.height, c);  // angles do not change
     }
+    SceneObject operator()(const Transformed& t) const {
+        // s (A x + b) + o = A (s x) + (s b + o): the shape scaled, the shift moved.
+        const SceneObject scaled = std::visit(Transformer{s, {0.0, 0.0, 0.0}}, t.shape->shape());
+        return Transformed(scaled, t.A, point(t.b));
+    }
 };
 
 }  // namespace

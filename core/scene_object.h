@@ -1,4 +1,5 @@
-// One object of a scene: a sphere, a plane, a box, a cylinder or a cone.
+// One object of a scene: a sphere, a plane, a box, a cylinder, a cone, or
+// any of them under an affine map (Transformed).
 //
 // The engine keeps the objects of a scene in one list. Each entry holds one
 // of the shapes (a std::variant) and passes every question on to it:
@@ -14,6 +15,7 @@
 #include "core/cylinder.h"
 #include "core/plane.h"
 #include "core/sphere.h"
+#include "core/transformed.h"
 #include "core/vec3.h"
 
 namespace rt {
@@ -24,13 +26,14 @@ class SceneObject {
 public:
     // The order is part of the grader's wire format and reference manifest:
     // new shapes go at the end.
-    using Shape = std::variant<Sphere, Plane, Box, Cylinder, Cone>;
+    using Shape = std::variant<Sphere, Plane, Box, Cylinder, Cone, Transformed>;
 
     SceneObject(const Sphere& s) : shape_(s) {}
     SceneObject(const Plane& p) : shape_(p) {}
     SceneObject(const Box& b) : shape_(b) {}
     SceneObject(const Cylinder& c) : shape_(c) {}
     SceneObject(const Cone& c) : shape_(c) {}
+    SceneObject(const Transformed& t) : shape_(t) {}
 
     // The nearest t > 0 at which the ray v + t*w enters this object, or rt::inf.
     double intersect(const Vec3& v, const Vec3& w) const {

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/object.h"
 #include "core/plane.h"
+#include "core/scene_object.h"
 #include "core/sphere.h"
 
 namespace rt {
@@ -87,5 +88,18 @@ Cone::Cone(const Vec3& apex, const Vec3& a, double angle, double height, const O
 }
 
 double Cone::base_radius() const { return height * std::tan(angle); }
+
+Transformed::Transformed(const SceneObject& inner, const Mat3& A, const Vec3& b)
+    : Object(inner.look()), A(A), b(b), shape(std::make_shared<const SceneObject>(inner)) {
+    for (const Vec3& row : A.row)
+        if (!is_finite(row)) fail("Transformed: the matrix A must hold finite numbers, got the row ", row);
+    if (!is_finite(b)) fail("Transformed: the shift b ", b, " must be finite");
+    const double det = determinant(A);
+    if (!(det != 0.0) || !std::isfinite(det))
+        fail("Transformed: the matrix A has no inverse (det A = ", det, "): it squashes the object flat");
+    A_inv = inverse(A);
+    for (const Vec3& row : A_inv.row)
+        if (!is_finite(row)) fail("Transformed: the inverse of A cannot be computed in double precision (det A = ", det, ")");
+}
 
 }  // namespace rt

@@ -50,7 +50,8 @@ add_library(grader_core OBJECT
   checks/ex02_sphere_intersect.cpp checks/ex04_sphere_normal.cpp checks/ex05_diffuse_shader.cpp
   checks/ex07_plane_intersect.cpp checks/ex08_box_normal.cpp checks/ex09_reflected_direction.cpp
   checks/ex10_reflection_shader.cpp checks/ex12_cylinder_intersect.cpp checks/ex13_cylinder_normal.cpp
-  checks/ex15_cone_intersect.cpp checks/ex16_cone_normal.cpp
+  checks/ex15_cone_intersect.cpp checks/ex16_cone_normal.cpp checks/ex18_transformed_ray.cpp
+  checks/ex19_transformed_normal.cpp
   images/image_compare.cpp images/references.cpp images/sha256.cpp
   messages/catalogue.cpp messages/messages.cpp
   report/report.cpp report/report_files.cpp report/index_page.cpp
@@ -141,7 +142,9 @@ function(rt_add_swap_workers worker)
     12 _ZNK2rt8Cylinder9intersectERKNS_4Vec3ES3_
     13 _ZNK2rt8Cylinder10get_normalERKNS_4Vec3E
     15 _ZNK2rt4Cone9intersectERKNS_4Vec3ES3_
-    16 _ZNK2rt4Cone10get_normalERKNS_4Vec3E)
+    16 _ZNK2rt4Cone10get_normalERKNS_4Vec3E
+    18 _ZNK2rt11Transformed9intersectERKNS_4Vec3ES3_
+    19 _ZNK2rt11Transformed10get_normalERKNS_4Vec3E)
   # One object per exercise file, K = 0 .. last.
   list(LENGTH RT_EXERCISE_FILES file_count)
   math(EXPR last "${file_count} - 1")

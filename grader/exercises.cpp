@@ -24,12 +24,16 @@ const std::vector<Exercise>& exercises() {
         {13, "ex13", "Cylinder::get_normal", "cylinder.cpp", {"cylinder_cone"}, {}, 10, false},
         {15, "ex15", "Cone::intersect", "cone.cpp", {"cylinder_cone"}, {}, 10, false},
         {16, "ex16", "Cone::get_normal", "cone.cpp", {"cylinder_cone"}, {}, 10, false},
+        // Sheet 11: affine maps. The normal checks map boxes too, whose own
+        // normal is exercise 8.
+        {18, "ex18", "Transformed::intersect", "transformed.cpp", {"affine"}, {}, 11, false},
+        {19, "ex19", "Transformed::get_normal", "transformed.cpp", {"affine"}, {8}, 11, false},
     };
     return list;
 }
 
 const std::vector<int>& theory_exercises() {
-    static const std::vector<int> list = {1, 3, 6, 11, 14};
+    static const std::vector<int> list = {1, 3, 6, 11, 14, 17, 20};
     return list;
 }
 
@@ -38,6 +42,8 @@ const std::vector<int>& theory_exercises() {
 // ambient light only: their normal is computed but does not matter.
 const std::vector<GradedScene>& graded_scenes() {
     static const std::vector<GradedScene> list = {
+        // A mapped sphere, two mapped boxes and a mapped cylinder on a floor.
+        {"affine", {2, 4, 5, 7, 8, 12, 13, 18, 19}, {2, 4, 5, 7, 8, 12, 13, 18, 19}},
         // The floor mirrors the cylinders and cones (7, 9, 10), all of it lit (5).
         {"cylinder_cone", {5, 7, 9, 10, 12, 13, 15, 16}, {5, 7, 9, 10, 12, 13, 15, 16}},
         {"example1", {2}, {2, 4}},

@@ -14,7 +14,7 @@ inline constexpr int grading_width = 320;
 inline constexpr int grading_height = 240;
 
 struct Exercise {
-    int number;                      // as on the sheets: 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16
+    int number;                      // as on the sheets: 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19
     std::string_view id;             // "ex02": test suite, stub marker, message keys
     std::string_view function;       // what the student writes, e.g. "Sphere::intersect"
     std::string_view file;           // where, e.g. "sphere.cpp"
@@ -22,8 +22,9 @@ struct Exercise {
     std::vector<int> unit_needs;     // exercises whose code the unit checks call too
     int sheet = 0;                   // the sheet that teaches it (exercises/en/NN-*.md)
     // Whether it counts towards the score unless the teacher's points file
-    // says otherwise: sheet 10's exercises (the tutorial's chapter 4) are an
-    // extension a teacher switches on; they are graded and shown either way.
+    // says otherwise: the exercises of sheets 10 and 11 (the tutorial's
+    // chapter 4) are an extension a teacher switches on; they are graded and
+    // shown either way.
     bool counts_by_default = true;
 };
 
@@ -35,7 +36,7 @@ struct GradedScene {
 
 // All code exercises, in the order of the sheets.
 const std::vector<Exercise>& exercises();
-// The theory exercises (answered on paper): 1, 3, 6, 11, 14.
+// The theory exercises (answered on paper): 1, 3, 6, 11, 14, 17, 20.
 const std::vector<int>& theory_exercises();
 // The scenes of the image checks, sorted by name.
 const std::vector<GradedScene>& graded_scenes();

@@ -10,7 +10,7 @@ add_executable(rt_tests
   test_main.cpp
   core/test_vec3.cpp core/test_camera.cpp core/test_tracer.cpp core/test_renderer.cpp
   core/test_image.cpp core/test_scene_errors.cpp core/test_reference_objects.cpp
-  core/test_exact_renders.cpp core/test_zlib_stream.cpp core/test_exposure_table.cpp)
+  core/test_exact_renders.cpp core/test_zlib_stream.cpp core/test_exposure_table.cpp core/test_mat3.cpp)
 target_link_libraries(rt_tests PRIVATE rt_reference rt_graded_scenes rt_core doctest::doctest ZLIB::ZLIB)
 target_compile_definitions(rt_tests PRIVATE RT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 doctest_discover_tests(rt_tests

@@ -14,16 +14,17 @@ import json
 import re
 from pathlib import Path
 
-ALL_EXERCISES = (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16)
-COUNTED_BY_DEFAULT = (2, 4, 5, 7, 8, 9, 10)  # sheet 10's count where the points file says so
+ALL_EXERCISES = (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19)
+COUNTED_BY_DEFAULT = (2, 4, 5, 7, 8, 9, 10)  # sheets 10 and 11 count where the points file says so
 # The columns of the report and the most a student can get: tools/grader-class
 # sets them from the points file.
 EXERCISES = COUNTED_BY_DEFAULT
 MAX_POINTS = 70.0
-SCENES = ("example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone")
+SCENES = ("example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone", "affine")
 TITLES = {2: "Sphere::intersect", 4: "Sphere::get_normal", 5: "diffuse_shader", 7: "Plane::intersect",
           8: "Box::get_normal", 9: "reflected_direction", 10: "reflection_shader", 12: "Cylinder::intersect",
-          13: "Cylinder::get_normal", 15: "Cone::intersect", 16: "Cone::get_normal"}
+          13: "Cylinder::get_normal", 15: "Cone::intersect", 16: "Cone::get_normal", 18: "Transformed::intersect",
+          19: "Transformed::get_normal"}
 
 STYLE = """
 body { font-family: system-ui, sans-serif; font-size: 20px; margin: 1.5em; color: #222; background: #fff; }

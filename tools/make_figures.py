@@ -79,7 +79,8 @@ def perp(a):
 # Latin letters are set in italics (as in formulas), everything else upright.
 WIDTH = {" ": 0.28, "(": 0.38, ")": 0.38, ",": 0.28, ".": 0.28, "′": 0.22, "'": 0.22,
          "=": 0.72, "+": 0.72, "−": 0.72, "·": 0.32, "<": 0.72, ">": 0.72, "≤": 0.72,
-         "⊘": 0.8, "∞": 0.8, "½": 0.75, "[": 0.38, "]": 0.38, "|": 0.3, "²": 0.4}
+         "⊘": 0.8, "∞": 0.8, "½": 0.75, "[": 0.38, "]": 0.38, "|": 0.3, "²": 0.4,
+         "⁻": 0.36, "¹": 0.36, "ᵀ": 0.42}
 
 
 def char_width(ch):
@@ -693,6 +694,101 @@ def cylinder():
     return f
 
 
+def affine():
+    """An affine map x -> A x + b with A = diag(2, 1) (the x-z plane of exercise 17's
+    example): the unit circle in its own coordinates (left) and the ellipse in the
+    scene (right); the ray v + t w and its image v' + t w' reach the surface at the
+    same t; at a point P the tangent A d, the correct normal (A⁻¹)ᵀ n (perpendicular
+    to it) and the wrong A n."""
+    f = Figure(720, 300, 44.0, (0, 290), "An affine map: the ray is mapped with the inverse map, "
+                                       "the normal with the transpose of the inverse, not with A")
+    WRONG = "#c2255c"
+    A = ((2.0, 0.0), (0.0, 1.0))
+    A_inv = ((0.5, 0.0), (0.0, 1.0))
+
+    def apply(M, x):
+        return (M[0][0] * x[0] + M[0][1] * x[1], M[1][0] * x[0] + M[1][1] * x[1])
+
+    def transposed(M):
+        return ((M[0][0], M[1][0]), (M[0][1], M[1][1]))
+
+    L, R = (3.6, 3.0), (12.6, 3.0)  # where the origin of the shape and the point b are drawn
+    v, w = (-6.0, 0.0), (1.0, 0.0)  # the ray of exercise 17, relative to b
+    vp, wp = apply(A_inv, v), apply(A_inv, w)  # v' = A⁻¹ (v - b), w' = A⁻¹ w
+    # |v' + t w'|^2 = 1: the roots t0 < t1 on the unit circle, the same t on both rays
+    qa, qb, qc = dot(wp, wp), 2 * dot(vp, wp), dot(vp, vp) - 1.0
+    root = math.sqrt(qb * qb - 4 * qa * qc)
+    t0, t1 = (-qb - root) / (2 * qa), (-qb + root) / (2 * qa)
+    assert abs(t0 - 4.0) < 1e-12 and abs(t1 - 8.0) < 1e-12
+    x0 = add(v, mul(t0, w))
+    assert abs((x0[0] / 2) ** 2 + x0[1] ** 2 - 1.0) < 1e-12  # on the ellipse
+
+    # the shapes: the unit circle and its image, the ellipse A x' + b
+    f.circle(L, 1.0, INK, fill=FILL, width=1.8)
+    steps = 72
+    f.polyline([add(R, apply(A, (math.cos(2 * math.pi * k / steps), math.sin(2 * math.pi * k / steps))))
+                for k in range(steps)], INK, 1.8, fill=FILL, closed=True)
+    f.dot(L)
+    f.text(L, "^0", dx=-8, dy=22, size=16)
+    f.dot(R)
+    f.text(R, "^b", dx=-6, dy=22, size=16)
+
+    # the two rays: solid up to the entry at t0, dashed inside, solid after t1
+    for origin, start, step, names in ((L, vp, wp, ("^v′", "^w′")), (R, v, w, ("^v", "^w"))):
+        a, b_ = add(origin, start), add(origin, add(start, mul(t0, step)))
+        c_ = add(origin, add(start, mul(t1, step)))
+        f.line(a, b_, RAY, 1.8)
+        f.line(b_, c_, RAY, 1.2, dash="4 3")
+        f.line(c_, add(c_, mul(0.6 / length(step), step)), RAY, 1.8)
+        f.arrow(a, add(a, step), RAY, 2.6)
+        for k in range(2, int(t0)):
+            f.dot(add(a, mul(k, step)), RAY, 2.5)
+        f.dot(a)
+        f.text(a, names[0], dx=-8, dy=26, size=17)
+        f.text(add(a, step), names[1], colour=RAY, dx=-6, dy=-10, size=17)
+        f.dot(b_, RAY)
+        f.text(b_, "t = 4", colour=RAY, anchor="end", dx=-4, dy=24, size=15)
+
+    # the map between the two pictures, there and back
+    f.arrow((4.9, 1.55), (6.4, 1.55), INK, 1.6)
+    f.text((5.65, 1.55), "^x = A^x′ + ^b", anchor="middle", dy=-8, size=15)
+    f.arrow((6.4, 0.55), (4.9, 0.55), INK, 1.6)
+    f.text((5.65, 0.55), "^x′ = A⁻¹(^x − ^b)", anchor="middle", dy=-8, size=15)
+    f.text((5.65, 0.55), "A = \\diag(2, 1)", anchor="middle", dy=20, size=15)
+
+    def right_angle(p, u, v_, size=0.2):
+        f.polyline([add(p, mul(size, u)), add(add(p, mul(size, u)), mul(size, v_)), add(p, mul(size, v_))],
+                   INK, 1)
+
+    # at the point P' of the circle: the normal n and the tangent d
+    theta = math.radians(50)
+    n = (math.cos(theta), math.sin(theta))
+    d = (-math.sin(theta), math.cos(theta))
+    Pp = add(L, n)
+    f.line(add(Pp, mul(-0.7, d)), add(Pp, mul(1.2, d)), INK, 1.6, arrow=True)
+    f.text(add(Pp, mul(1.2, d)), "^d", dx=-20, dy=-2, size=17)
+    f.arrow(Pp, add(Pp, mul(1.1, n)), NORMAL)
+    f.text(add(Pp, mul(1.1, n)), "^n", colour=NORMAL, dx=4, dy=-4, size=17)
+    right_angle(Pp, n, d)
+    f.dot(Pp)
+    f.text(Pp, "^P′", dx=14, dy=20, size=16)
+
+    # at its image P on the ellipse: the tangent A d, the right normal (A⁻¹)ᵀ n and the wrong A n
+    P = add(R, apply(A, n))
+    Ad, good, bad = apply(A, d), apply(transposed(A_inv), n), apply(A, n)
+    assert abs(dot(good, Ad)) < 1e-12 and dot(bad, Ad) < -0.5  # perpendicular, and visibly not
+    f.line(add(P, mul(-0.7, unit(Ad))), add(P, mul(1.4, unit(Ad))), INK, 1.6, arrow=True)
+    f.text(add(P, mul(1.4, unit(Ad))), "A^d", dx=-10, dy=-10, size=17)
+    f.line(P, add(P, mul(1.3, unit(bad))), WRONG, 2.2, dash="6 4", arrow=True)
+    f.text(add(P, mul(1.3, unit(bad))), "A^n", colour=WRONG, dx=6, dy=8, size=17)
+    f.arrow(P, add(P, mul(1.3, unit(good))), NORMAL)
+    f.text(add(P, mul(1.3, unit(good))), "(A⁻¹)ᵀ^n", colour=NORMAL, anchor="end", dx=-6, dy=4, size=17)
+    right_angle(P, unit(good), unit(Ad))
+    f.dot(P)
+    f.text(P, "^P", dx=6, dy=20, size=16)
+    return f
+
+
 FIGURES = {
     "raytracing-en.svg": lambda: raytracing("en"),
     "raytracing-de.svg": lambda: raytracing("de"),
@@ -704,6 +800,7 @@ FIGURES = {
     "box-normal.svg": box_normal,
     "mirror.svg": mirror,
     "cylinder.svg": cylinder,
+    "affine.svg": affine,
 }
 
 

@@ -37,6 +37,18 @@ std::optional<Bounds> bounds_of(const SceneObject& object) {
                 return disc_pair(shape.c + shape.h0 * shape.a, shape.r, shape.c + shape.h1 * shape.a, shape.r, shape.a);
             } else if constexpr (std::is_same_v<Shape, Cone>) {
                 return disc_pair(shape.apex, 0.0, shape.apex + shape.height * shape.a, shape.base_radius(), shape.a);
+            } else if constexpr (std::is_same_v<Shape, Transformed>) {
+                // The box around the eight mapped corners of the shape's own box.
+                const std::optional<Bounds> inner = bounds_of(*shape.shape);
+                if (!inner) return std::nullopt;
+                Bounds b{shape.b + shape.A * inner->lower, shape.b + shape.A * inner->lower};
+                for (int corner = 0; corner < 8; ++corner) {
+                    const Vec3 x{(corner & 1) ? inner->upper.x : inner->lower.x, (corner & 2) ? inner->upper.y : inner->lower.y,
+                                 (corner & 4) ? inner->upper.z : inner->lower.z};
+                    const Vec3 y = shape.A * x + shape.b;
+                    for (int i = 0; i < 3; ++i) b.lower[i] = std::min(b.lower[i], y[i]), b.upper[i] = std::max(b.upper[i], y[i]);
+                }
+                return b;
             } else {
                 return std::nullopt;  // a plane reaches to infinity
             }

@@ -40,6 +40,20 @@ inline double coordinate_scale(const Cylinder& c) {
 inline double coordinate_scale(const Cone& c) {
     return std::max({std::fabs(c.apex.x), std::fabs(c.apex.y), std::fabs(c.apex.z)}) + c.height + c.base_radius();
 }
+inline double coordinate_scale(const SceneObject& object);
+// A mapped shape: its own scale stretched by A, plus the shift, times how much
+// A⁻¹ can magnify a rounding error on the way into the shape's coordinates
+// and back (the condition number of A in the row-sum norm).
+inline double row_sum_norm(const Mat3& A) {
+    double largest = 0.0;
+    for (const Vec3& row : A.row) largest = std::max(largest, std::fabs(row.x) + std::fabs(row.y) + std::fabs(row.z));
+    return largest;
+}
+inline double coordinate_scale(const Transformed& t) {
+    const double stretch = row_sum_norm(t.A);
+    const double condition = std::max(1.0, stretch * row_sum_norm(t.A_inv));
+    return (std::max({std::fabs(t.b.x), std::fabs(t.b.y), std::fabs(t.b.z)}) + stretch * coordinate_scale(*t.shape)) * condition;
+}
 inline double coordinate_scale(const SceneObject& object) {
     return std::visit([](const auto& s) { return coordinate_scale(s); }, object.shape());
 }
@@ -92,6 +106,14 @@ Vec3 nearest_facing(const Vec3 (&normals)[N], const double (&distances)[N], cons
 inline Vec3 seen_normal(const SceneObject& object, const Vec3& p, const Vec3& c) {
     const Vec3 n = object.get_normal(p);
     if (dot(n, c) > 0.0) return n;
+    if (const Transformed* t = std::get_if<Transformed>(&object.shape())) {
+        // Decided in the shape's own coordinates, where the ray's direction is
+        // A⁻¹ c; the normal comes back as (A⁻¹)ᵀ n' (which faces c exactly when n' faces A⁻¹ c).
+        const Vec3 inner = seen_normal(*t->shape, t->A_inv * (p - t->b), t->A_inv * c);
+        const Vec3 back = transpose(t->A_inv) * inner;
+        const double length = norm(back);
+        return length > 0.0 && std::isfinite(length) ? back / length : n;
+    }
     if (const Cylinder* cyl = std::get_if<Cylinder>(&object.shape())) {
         const Vec3 d = p - cyl->c;
         const double h = dot(d, cyl->a);
@@ -191,6 +213,18 @@ inline Vec3 surface_point(const Cone& s, const Vec3& p, const Vec3& n) {
     const Vec3 line = std::cos(s.angle) * s.a + std::sin(s.angle) * (across / length);
     const Vec3 q = s.apex + dot(d, line) * line;
     return is_finite(q) ? q : p;
+}
+inline Vec3 surface_point(const SceneObject& object, const Vec3& p, const Vec3& n);
+inline Vec3 surface_point(const Transformed& t, const Vec3& p, const Vec3& n) {
+    // Into the shape's coordinates, onto its surface there, and back. The
+    // shape's own normal says which part of its surface (a box's face must be
+    // named by an exact axis vector, which Aᵀ n is only up to rounding); it
+    // must agree with n, which maps to Aᵀ n there.
+    const Vec3 q = t.A_inv * (p - t.b);
+    const Vec3 inner_normal = t.shape->get_normal(q);
+    if (!(dot(inner_normal, transpose(t.A) * n) > 0.0)) return p;
+    const Vec3 back = t.A * surface_point(*t.shape, q, inner_normal) + t.b;
+    return is_finite(back) ? back : p;
 }
 inline Vec3 surface_point(const SceneObject& object, const Vec3& p, const Vec3& n) {
     return std::visit([&](const auto& s) { return surface_point(s, p, n); }, object.shape());

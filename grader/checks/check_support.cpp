@@ -67,6 +67,15 @@ std::string show_vector(const Vec3& a) {
     return text.append(")");
 }
 
+std::string show_matrix(const Mat3& A) {
+    std::string text = "(";
+    for (int i = 0; i < 3; ++i) {
+        if (i > 0) text += ", ";
+        text += show_vector(A.row[i]);
+    }
+    return text + ")";
+}
+
 std::string show_t(double t) {
     if (t == inf) return tr("common.no_hit");
     return "t = " + show_number(t);

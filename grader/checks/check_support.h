@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/mat3.h"
 #include "core/vec3.h"
 #include "grader/messages/messages.h"
 
@@ -38,6 +39,7 @@ private:
 // ---- writing values ---------------------------------------------------------------
 std::string show_number(double x);  // "5", "2.5", "-3.25e-07", "inf", "nan"
 std::string show_vector(const Vec3& a);
+std::string show_matrix(const Mat3& A);  // its rows: "((1, 0, 0), (0, 2, 0), (0, 0, 1))"
 std::string show_t(double t);       // "t = 5", or "rt::inf (no hit)"
 // "expected X, got Y" in the current language.
 std::string expected_got(const std::string& expected, const std::string& got);

@@ -47,6 +47,10 @@ struct Describer {
     std::string operator()(const Cone& c) const {
         return "cone " + bits(c.apex) + " " + bits(c.a) + " " + bits(c.angle) + " " + bits(c.height) + " " + look_of(c);
     }
+    std::string operator()(const Transformed& t) const {
+        return "transformed " + bits(t.A.row[0]) + " " + bits(t.A.row[1]) + " " + bits(t.A.row[2]) + " " + bits(t.b) + " " +
+               look_of(t) + " [" + std::visit(*this, t.shape->shape()) + "]";
+    }
 };
 
 bool parse_count(const std::string& text, long long& value) {
@@ -145,7 +149,7 @@ void write_manifest(const std::string& folder, const Manifest& manifest) {
     text << "# The reference images of the grader, written by `grader-reference --regenerate`.\n"
          << "# Do not edit by hand: the grader checks every image against its line here.\n"
          << "#   image SCENE WIDTHxHEIGHT png=SHA-256-of-the-PNG scene=SHA-256-of-the-scene-definition\n"
-         << "#         none=/sphere=/plane=/box=/cylinder=/cone= pixels whose camera ray hits nothing / a sphere / ...\n"
+         << "#         none=/sphere=/.../transformed= pixels whose camera ray hits nothing / a sphere / ...\n"
          << "format 1\n"
          << "tolerance " << manifest.tolerance << "\n";
     for (const ManifestEntry& e : manifest.entries) {

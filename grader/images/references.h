@@ -29,7 +29,7 @@ struct ManifestEntry {
     int width = 0, height = 0;
     std::string png_sha256;
     std::string scene_sha256;
-    std::array<long long, object_kinds> coverage{};  // pixels: nothing, spheres, planes, boxes, cylinders, cones
+    std::array<long long, object_kinds> coverage{};  // pixels: nothing, spheres, ..., mapped objects
 };
 
 struct Manifest {

@@ -12,9 +12,10 @@
 namespace rt::grader {
 
 // In the order of SceneObject::Shape, after "nothing".
-enum ObjectKind { nothing = 0, spheres = 1, planes = 2, boxes = 3, cylinders = 4, cones = 5 };
-inline constexpr int object_kinds = 6;
-inline constexpr const char* object_kind_names[object_kinds] = {"none", "sphere", "plane", "box", "cylinder", "cone"};
+enum ObjectKind { nothing = 0, spheres = 1, planes = 2, boxes = 3, cylinders = 4, cones = 5, transformed = 6 };
+inline constexpr int object_kinds = 7;
+inline constexpr const char* object_kind_names[object_kinds] = {"none",     "sphere", "plane",      "box",
+                                                                "cylinder", "cone",   "transformed"};
 
 struct CheckedRender {
     Image image;

@@ -14,6 +14,7 @@
 #include "core/scene.h"
 #include "core/shading.h"
 #include "core/sphere.h"
+#include "core/transformed.h"
 #include "grader/worker/link.h"
 #include "grader/worker/wire.h"
 
@@ -84,6 +85,13 @@ double Cone::intersect(const Vec3& v, const Vec3& w) const {
     return answer_number(Function::cone_intersect, ray_request(*this, v, w));
 }
 Vec3 Cone::get_normal(const Vec3& p) const { return answer_vector(Function::cone_get_normal, point_request(*this, p)); }
+
+double Transformed::intersect(const Vec3& v, const Vec3& w) const {
+    return answer_number(Function::transformed_intersect, ray_request(*this, v, w));
+}
+Vec3 Transformed::get_normal(const Vec3& p) const {
+    return answer_vector(Function::transformed_get_normal, point_request(*this, p));
+}
 
 double diffuse_shader(const Vec3& l, const Vec3& n) {
     Writer out;

@@ -31,12 +31,14 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
         case Function::plane_intersect:
         case Function::box_intersect:
         case Function::cylinder_intersect:
-        case Function::cone_intersect: {
+        case Function::cone_intersect:
+        case Function::transformed_intersect: {
             const SceneObject o = f == Function::sphere_intersect     ? shape_of<Sphere>(in)
                                   : f == Function::plane_intersect    ? shape_of<Plane>(in)
                                   : f == Function::box_intersect      ? shape_of<Box>(in)
                                   : f == Function::cylinder_intersect ? shape_of<Cylinder>(in)
-                                                                      : shape_of<Cone>(in);
+                                  : f == Function::cone_intersect     ? shape_of<Cone>(in)
+                                                                      : shape_of<Transformed>(in);
             const Vec3 v = in.vec(), w = in.vec();
             in.expect_end();
             out.f64(o.intersect(v, w));
@@ -46,12 +48,14 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
         case Function::plane_get_normal:
         case Function::box_get_normal:
         case Function::cylinder_get_normal:
-        case Function::cone_get_normal: {
+        case Function::cone_get_normal:
+        case Function::transformed_get_normal: {
             const SceneObject o = f == Function::sphere_get_normal     ? shape_of<Sphere>(in)
                                   : f == Function::plane_get_normal    ? shape_of<Plane>(in)
                                   : f == Function::box_get_normal      ? shape_of<Box>(in)
                                   : f == Function::cylinder_get_normal ? shape_of<Cylinder>(in)
-                                                                       : shape_of<Cone>(in);
+                                  : f == Function::cone_get_normal     ? shape_of<Cone>(in)
+                                                                       : shape_of<Transformed>(in);
             const Vec3 p = in.vec();
             in.expect_end();
             out.vec(o.get_normal(p));

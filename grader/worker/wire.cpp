@@ -12,6 +12,9 @@ namespace {
 // No scene of the course has more than about a hundred objects; the limit
 // only keeps a malformed count from allocating gigabytes.
 constexpr std::uint32_t max_objects = 100000;
+// How many maps of maps a message may hold: a scene nests one or two, and
+// the limit keeps a malformed message from recursing the worker's stack away.
+constexpr int max_nesting = 8;
 
 }  // namespace
 
@@ -31,6 +34,8 @@ std::string_view function_name(Function f) {
         case Function::cylinder_get_normal: return "Cylinder::get_normal";
         case Function::cone_intersect: return "Cone::intersect";
         case Function::cone_get_normal: return "Cone::get_normal";
+        case Function::transformed_intersect: return "Transformed::intersect";
+        case Function::transformed_get_normal: return "Transformed::get_normal";
     }
     return "?";
 }
@@ -48,6 +53,8 @@ int function_exercise(Function f) {
         case Function::cylinder_get_normal: return 13;
         case Function::cone_intersect: return 15;
         case Function::cone_get_normal: return 16;
+        case Function::transformed_intersect: return 18;
+        case Function::transformed_get_normal: return 19;
         default: return 0;
     }
 }
@@ -68,7 +75,12 @@ void Writer::object(const SceneObject& o) {
             else if constexpr (std::is_same_v<Shape, Plane>) vec(s.n), f64(s.d);
             else if constexpr (std::is_same_v<Shape, Box>) vec(s.lower), vec(s.upper);
             else if constexpr (std::is_same_v<Shape, Cylinder>) vec(s.c), vec(s.a), f64(s.r), f64(s.h0), f64(s.h1);
-            else vec(s.apex), vec(s.a), f64(s.angle), f64(s.height);
+            else if constexpr (std::is_same_v<Shape, Cone>) vec(s.apex), vec(s.a), f64(s.angle), f64(s.height);
+            else {  // the map, then the shape in its own coordinates
+                for (const Vec3& row : s.A.row) vec(row);
+                vec(s.b);
+                object(*s.shape);
+            }
         },
         o.shape());
 }
@@ -125,11 +137,27 @@ std::string Reader::text() {
     return s;
 }
 
-SceneObject Reader::object() {
+SceneObject Reader::object() { return object_at_depth(0); }
+
+SceneObject Reader::object_at_depth(int depth) {
     const std::uint8_t kind = u8();
     Object look;
     look.color = vec();
     look.ambient = f64(), look.diffuse = f64(), look.reflection = f64();
+    if (kind == 5) {  // Transformed: a map of a shape, which may be mapped itself (a few times at most)
+        if (depth >= max_nesting) throw WireError("objects mapped inside each other too deeply");
+        Mat3 A;
+        for (Vec3& row : A.row) row = vec();
+        const Vec3 b = vec();
+        const SceneObject inner = object_at_depth(depth + 1);
+        try {
+            Transformed t(inner, A, b);
+            static_cast<Object&>(t) = look;
+            return t;
+        } catch (const std::exception& e) {
+            throw WireError(std::string("an object the core refuses: ") + e.what());
+        }
+    }
     const Vec3 a = vec();
     try {
         switch (kind) {

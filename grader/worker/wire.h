@@ -40,12 +40,14 @@ enum class Function : std::uint8_t {
     cylinder_get_normal,
     cone_intersect,
     cone_get_normal,
+    transformed_intersect,
+    transformed_get_normal,
 };
-inline constexpr int function_count = 14;
+inline constexpr int function_count = 16;
 
 // "Sphere::intersect", ... as the student knows it; "?" for no function.
 std::string_view function_name(Function f);
-// The exercise a function belongs to (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16), 0 for given code.
+// The exercise a function belongs to (2, 4, 5, ..., 18, 19), 0 for given code.
 int function_exercise(Function f);
 
 struct WireError : std::runtime_error {
@@ -94,6 +96,7 @@ public:
 
 private:
     void raw(void* data, std::size_t size);
+    SceneObject object_at_depth(int depth);
     std::string_view rest_;
 };
 

@@ -61,6 +61,11 @@ function(grader_run name label program exit_code mode)
   file(MAKE_DIRECTORY ${work}/${folder})
   rt_judge(judge first ${program})
   list(PREPEND T_ARGS ${first})
+  # The fixtures are graded with every exercise counting (sheets 10 and 11
+  # too), as a teacher who assigns them grades: then a failure sets the exit status.
+  if(label MATCHES "^(mutants|alternatives|faults)$")
+    list(APPEND T_ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json)
+  endif()
   list(JOIN T_ARGS "|" joined)
   add_test(NAME "grader ${label}: ${name}"
     COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${judge}" "-DARGS=${joined}" "-DEXIT_CODE=${exit_code}"
@@ -80,8 +85,8 @@ grader_run("every exercise passes" reference grader-reference 0 all_pass SCORE 7
   REGEX "Sphere::intersect +14/14 +1/1 +passed")
 grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
   REGEX "Alle hier geprüften Aufgaben sind bestanden")
-# Sheet 10's exercises count once the teacher's points file says so: 110 points.
-grader_run("every exercise passes, sheet 10 counting" reference grader-reference 0 all_pass SCORE 110
+# Sheets 10 and 11 count once the teacher's points file says so: 130 points.
+grader_run("every exercise passes, sheets 10 and 11 counting" reference grader-reference 0 all_pass SCORE 130
   ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "Cylinder::intersect +14/14 +1/1 +passed")
 
 # The pristine stubs, exactly as a student gets them: a committed copy
@@ -90,7 +95,8 @@ grader_run("every exercise passes, sheet 10 counting" reference grader-reference
 add_library(grader_pristine_stubs OBJECT
   ${CMAKE_CURRENT_SOURCE_DIR}/stubs/sphere.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/plane.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stubs/box.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/shading.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cylinder.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cone.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cylinder.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cone.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/transformed.cpp)
 target_link_libraries(grader_pristine_stubs PUBLIC rt_core)
 if(NOT MSVC)
   target_compile_options(grader_pristine_stubs PRIVATE -Wno-unused-parameter)
@@ -99,8 +105,8 @@ rt_add_worker(worker-stubs grader_pristine_stubs)
 set_target_properties(worker-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
 grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs SCORE 0 VALIDATE "${validate}"
   REGEX "2 Sphere::intersect +[0-9]+/14 +0/1 +not implemented yet")
-grader_run("every code exercise fails, sheet 10 counting" stubs worker-stubs 1 stubs SCORE 0
-  ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "16 Cone::get_normal +[0-9]+/6 +0/1 +not implemented yet")
+grader_run("every code exercise fails, sheets 10 and 11 counting" stubs worker-stubs 1 stubs SCORE 0
+  ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "18 Transformed::intersect +[0-9]+/8 +0/1 +not implemented yet")
 
 # ---- fixtures -----------------------------------------------------------------------------
 # grader_fixture(KIND NAME FILE ...): KIND mutant (fails at EXERCISE with HINT),
@@ -206,6 +212,19 @@ grader_fixture(alternative ex13_cross_product cylinder.cpp)
 grader_fixture(alternative cone_plain cone.cpp)
 grader_fixture(alternative ex15_tangent cone.cpp)
 grader_fixture(alternative ex16_geometric cone.cpp)
+
+# Sheet 11: affine maps (18, 19).
+grader_fixture(mutant ex18_shifted_direction transformed.cpp EXERCISE 18 HINT ex18.hint.shifted_direction)
+grader_fixture(mutant ex18_used_A transformed.cpp EXERCISE 18 HINT ex18.hint.used_A)
+grader_fixture(mutant ex18_forgot_b transformed.cpp EXERCISE 18 HINT ex18.hint.forgot_b)
+grader_fixture(mutant ex18_normalised_direction transformed.cpp EXERCISE 18 HINT ex18.hint.normalised_direction)
+grader_fixture(mutant ex19_used_A transformed.cpp EXERCISE 19 HINT ex19.hint.used_A)
+grader_fixture(mutant ex19_no_transpose transformed.cpp EXERCISE 19 HINT ex19.hint.no_transpose)
+grader_fixture(mutant ex19_not_normalised transformed.cpp EXERCISE 19 HINT ex19.hint.not_normalised)
+grader_fixture(mutant ex19_point_not_mapped transformed.cpp EXERCISE 19 HINT ex19.hint.point_not_mapped)
+grader_fixture(alternative transformed_plain transformed.cpp)
+grader_fixture(alternative ex18_inverse_each_time transformed.cpp)
+grader_fixture(alternative ex19_rows transformed.cpp)
 
 grader_fixture(fault segfault box.cpp EXERCISE 8 OUTCOME crashed
   REGEX "Box::get_normal .*CRASHED.*SIGSEGV")
@@ -424,12 +443,12 @@ grader_cli("help in German" grader 0 "Aufruf: grader" ARGS --help --lang de)
 grader_cli("version" grader 0 "^grader [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version)
 grader_cli("teacher version" grader-reference 0 "^grader-reference [0-9]+[.][0-9]+" ARGS --version)
 grader_cli("teacher help" grader-reference 0 "--regenerate" ARGS --help)
-grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*16  Cone::get_normal.*Exercises 1, 3, 6, 11, 14 are theory" ARGS --list)
+grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*16  Cone::get_normal.*19  Transformed::get_normal.*Exercises 1, 3, 6, 11, 14, 17, 20 are theory" ARGS --list)
 grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +14/14 +1/1 +passed\n\n" ARGS ex02)
 grader_cli("several exercises" grader-reference 0
   "\n +2 Sphere::intersect[^\n]*\n +5 diffuse_shader[^\n]*\n +7 Plane::intersect[^\n]*passed\n\n" ARGS 2 5 7)
 grader_cli("theory exercise" grader 2 "exercise 3 is a theory exercise" ARGS 3)
-grader_cli("unknown exercise" grader 2 "'17' is not an exercise: the code exercises are 2, 4, 5, 7, 8, 9, 10, 12, 13, 15 and 16" ARGS 17)
+grader_cli("unknown exercise" grader 2 "'21' is not an exercise: the code exercises are 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18 and 19" ARGS 21)
 grader_cli("unknown option" grader 2 "unknown option '--colour'" ARGS --colour)
 grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
 grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)

@@ -1,4 +1,5 @@
-// The teacher's cylinder and cone (reference/cylinder.cpp, cone.cpp) under
+// The teacher's cylinder, cone and mapped objects (reference/cylinder.cpp,
+// cone.cpp, transformed.cpp) under
 // seeded random properties, as the sphere, plane and box are in the stress
 // suite: hits built backwards from a known entry point are found to 1e-12 of
 // the scene's size at every scale; a secondary ray that starts where the
@@ -50,7 +51,7 @@ struct SurfacePoint {
     double size;  // the object's scale, for the tolerances
 };
 
-SurfacePoint random_surface_point(Rng& rng, double scale, const Vec3& offset) {
+SurfacePoint random_plain_surface_point(Rng& rng, double scale, const Vec3& offset) {
     const Vec3 centre = offset + scale * Vec3{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)};
     const Vec3 a = rng.unit();
     const double choice = rng.uniform(0, 1);
@@ -74,11 +75,24 @@ SurfacePoint random_surface_point(Rng& rng, double scale, const Vec3& offset) {
     return {k, k.apex + height * k.a + k.base_radius() * rng.uniform(0, 0.99) * rng.across(k.a), k.a, height};
 }
 
+// A third of the time the object is mapped by a turn, stretch and shear;
+// the point and normal are mapped with it.
+SurfacePoint random_surface_point(Rng& rng, double scale, const Vec3& offset) {
+    if (rng.uniform(0, 1) < 2.0 / 3.0) return random_plain_surface_point(rng, scale, offset);
+    const SurfacePoint own = random_plain_surface_point(rng, 1.0, {0, 0, 0});
+    rt::Mat3 shear;
+    shear(0, 1) = rng.uniform(-0.5, 0.5);
+    const rt::Mat3 A = rt::Mat3::rotation(rng.unit(), rng.uniform(0, 6.3)) *
+                       rt::Mat3::scaling(scale * rng.log_uniform(0.3, 3), scale * rng.log_uniform(0.3, 3), scale * rng.log_uniform(0.3, 3)) * shear;
+    const rt::Transformed t(own.object, A, offset + scale * Vec3{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)});
+    return {t, A * own.p + t.b, rt::normalize(transpose(t.A_inv) * own.n), scale * own.size};
+}
+
 const Vec3 offsets[] = {{0, 0, 0}, {1e6, -1e6, 3e5}, {-40, 25, 10}};
 
 }  // namespace
 
-TEST_SUITE("numerics: cylinder and cone") {
+TEST_SUITE("numerics: cylinder, cone and mapped objects") {
     TEST_CASE("rays built backwards from their entry point hit there, at every scale") {
         Rng rng(12);
         for (const double scale : {1e-6, 1e-3, 1.0, 1e3, 1e6})

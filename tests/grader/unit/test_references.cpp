@@ -34,13 +34,13 @@ TEST_SUITE("references") {
         const fs::path folder = fresh_folder("grader-manifest-test");
         Manifest m;
         m.tolerance = tolerance_text();
-        m.entries.push_back({"example1", 320, 240, std::string(64, 'a'), std::string(64, 'b'), {1, 2, 3, 4, 5, 6}});
+        m.entries.push_back({"example1", 320, 240, std::string(64, 'a'), std::string(64, 'b'), {1, 2, 3, 4, 5, 6, 7}});
         write_manifest(folder.string(), m);
         const Manifest back = read_manifest(folder.string());
         REQUIRE(back.entries.size() == 1);
         CHECK(back.tolerance == m.tolerance);
         CHECK(back.find("example1")->png_sha256 == std::string(64, 'a'));
-        CHECK(back.find("example1")->coverage == std::array<long long, object_kinds>{1, 2, 3, 4, 5, 6});
+        CHECK(back.find("example1")->coverage == std::array<long long, object_kinds>{1, 2, 3, 4, 5, 6, 7});
         CHECK(back.find("main") == nullptr);
         CHECK_FALSE(fs::exists(folder / "manifest.txt.new"));
         fs::remove_all(folder);
