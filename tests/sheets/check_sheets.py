@@ -8,7 +8,7 @@ What it checks (every failure names the sheet and the line):
     ("## Exercise N" / "## Aufgabe N"); each exercise 1-N appears exactly once
     per language, where N is the highest exercise number of the code exercises
     in the stubs and of the sheets of every language (so the numbers come from
-    the sheets and stubs: 1-16 with sheet 10); each sheet with exercises has a
+    the sheets and stubs: 1-20 with sheet 11); each sheet with exercises has a
     solutions file in both languages with the same numbers; student sheets do
     not link to solutions;
   - every link and image (Markdown and <img>) resolves to a file, and every
