@@ -287,17 +287,22 @@ std::string needs_text(const std::vector<int>& numbers) {
 
 // ---- the whole run ----------------------------------------------------------------
 
-// The exercises whose unit checks must run: the requested ones and all
-// those their checks and pictures depend on.
+// The exercises whose unit checks must run: the requested ones, all those
+// their checks and pictures depend on, and what those depend on in turn
+// (exercise 12's picture needs exercise 10, whose checks need exercise 8).
 std::vector<int> unit_exercises(const std::vector<int>& requested) {
     std::set<int> needed(requested.begin(), requested.end());
     for (int number : requested) {
         const Exercise* e = find_exercise(number);
-        needed.insert(e->unit_needs.begin(), e->unit_needs.end());
         for (std::string_view scene : e->scenes) {
             const GradedScene* s = find_graded_scene(scene);
             needed.insert(s->runs.begin(), s->runs.end());
         }
+    }
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (int number : std::set<int>(needed))
+            for (int n : find_exercise(number)->unit_needs) grew |= needed.insert(n).second;
     }
     return {needed.begin(), needed.end()};
 }

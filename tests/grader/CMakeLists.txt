@@ -438,6 +438,10 @@ function(grader_cli name program exit_code regex)
   set_tests_properties("grader cli: ${name}" PROPERTIES LABELS "grader;cli")
 endfunction()
 
+# One exercise alone, graded by a worker without swap-in (as on macOS and
+# Windows): its picture's scene needs exercise 10, whose checks need 8 in turn.
+grader_cli("exercise 12 alone, without swap-in" worker-alternative-cylinder_plain 0
+  "12 Cylinder::intersect +14/14 +1/1 +passed" ARGS 12)
 grader_cli("help" grader 0 "usage: grader \\[EXERCISE" ARGS --help)
 grader_cli("help in German" grader 0 "Aufruf: grader" ARGS --help --lang de)
 grader_cli("version" grader 0 "^grader [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version)
