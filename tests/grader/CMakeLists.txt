@@ -321,6 +321,14 @@ if(validate AND UNIX)
     PROPERTIES LABELS "grader;class" TIMEOUT 1200)
 endif()
 
+# The optional files of sheets 10 and 11 in grader-class and the Gradescope package (seconds).
+if(validate)
+  add_test(NAME "grader class: submissions without the files of sheets 10 and 11 keep their stubs"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_optional_files.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties("grader class: submissions without the files of sheets 10 and 11 keep their stubs"
+    PROPERTIES LABELS "grader;class")
+endif()
+
 # ---- grader-output/index.html, in a real browser ---------------------------------------------
 if(validate)
   foreach(case IN ITEMS "reference;grader-reference;;passed" "wrong;grader;--worker $<TARGET_FILE:worker-mutant-ex05_wrong_sign>;failed")
