@@ -94,7 +94,15 @@ target_link_libraries(rt_reference PUBLIC rt_core)
 # the contract: rt_naive with the tutorial's shadow test (the bench),
 # rt_naive_student with the engine's, as a student who solved the exercises
 # with the tutorial's formulas has it (tests/numerics, the grader's lesson).
-list(TRANSFORM RT_EXERCISE_FILES PREPEND ${PROJECT_SOURCE_DIR}/reference/tutorial/ OUTPUT_VARIABLE RT_NAIVE_SOURCES)
+# (Where the tutorial's way is the teacher's, as for transformed.cpp, reference/'s file serves.)
+set(RT_NAIVE_SOURCES "")
+foreach(file IN LISTS RT_EXERCISE_FILES)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/reference/tutorial/${file})
+    list(APPEND RT_NAIVE_SOURCES ${PROJECT_SOURCE_DIR}/reference/tutorial/${file})
+  else()
+    list(APPEND RT_NAIVE_SOURCES ${PROJECT_SOURCE_DIR}/reference/${file})
+  endif()
+endforeach()
 add_library(rt_naive OBJECT ${RT_NAIVE_SOURCES})
 target_link_libraries(rt_naive PUBLIC rt_core)
 target_compile_definitions(rt_naive PRIVATE RT_TUTORIAL_SHADOW_TEST)

@@ -45,6 +45,15 @@ Vec3 Random::unit_vector() {
     }
 }
 
+Vec3 Random::at_angle(const Vec3& axis, double cosine) {
+    Vec3 side;
+    do {
+        const Vec3 e = unit_vector();
+        side = e - dot(e, axis) * axis;
+    } while (norm(side) < 1e-3);
+    return cosine * axis + std::sqrt(1.0 - cosine * cosine) * normalize(side);
+}
+
 Vec3 Random::in_cube(double half_side) {
     const double x = uniform(-half_side, half_side);
     const double y = uniform(-half_side, half_side);

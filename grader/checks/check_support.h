@@ -31,6 +31,9 @@ public:
     double log_uniform(double low, double high);    // spread evenly over the orders of magnitude
     Vec3 unit_vector();                             // uniform on the unit sphere
     Vec3 in_cube(double half_side);                 // uniform in [-h, h]^3
+    // A unit vector whose angle with the unit vector `axis` has this cosine
+    // (0: one across the axis), in a random direction round the axis.
+    Vec3 at_angle(const Vec3& axis, double cosine);
 
 private:
     std::uint64_t state_;

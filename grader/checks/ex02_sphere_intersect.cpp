@@ -95,22 +95,12 @@ struct RandomRay {
 
 Sphere random_sphere(Random& rng) { return Sphere(rng.in_cube(100.0), rng.log_uniform(1e-2, 1e2)); }
 
-// A unit vector that makes an angle with `axis` whose cosine is `cosine`.
-Vec3 at_angle(Random& rng, const Vec3& axis, double cosine) {
-    Vec3 across;
-    do {
-        const Vec3 e = rng.unit_vector();
-        across = e - dot(e, axis) * axis;
-    } while (norm(across) < 1e-3);
-    return cosine * axis + std::sqrt(1.0 - cosine * cosine) * normalize(across);
-}
-
 // Built backwards from the point p where the ray enters: then t is known.
 RandomRay random_hit(Random& rng) {
     const Sphere s = random_sphere(rng);
     const Vec3 u = rng.unit_vector();
     const Vec3 p = s.m + s.r * u;
-    const Vec3 w = rng.log_uniform(0.1, 10.0) * at_angle(rng, -u, rng.uniform(0.2, 1.0));
+    const Vec3 w = rng.log_uniform(0.1, 10.0) * rng.at_angle(-u, rng.uniform(0.2, 1.0));
     const double t = rng.log_uniform(0.01, 100.0) * s.r / norm(w);
     return {s, p - t * w, w, t};
 }
@@ -188,7 +178,7 @@ TEST_SUITE("ex02") {
             // The line passes the centre at a distance between 1.01 r and 10 r.
             const Sphere s = random_sphere(rng);
             const Vec3 d = rng.unit_vector();
-            const Vec3 closest = s.m + s.r * rng.uniform(1.01, 10.0) * at_angle(rng, d, 0.0);
+            const Vec3 closest = s.m + s.r * rng.uniform(1.01, 10.0) * rng.at_angle(d, 0.0);
             const Vec3 v = closest - s.r * rng.uniform(-10.0, 10.0) * d;
             expect_t(s, v, rng.log_uniform(0.1, 10.0) * d, inf, random_case(k, random_count));
         }
@@ -219,7 +209,7 @@ TEST_SUITE("ex02") {
             const Sphere s = random_sphere(rng);
             const Vec3 u = rng.unit_vector();
             const Vec3 p = s.m + s.r * u;
-            const Vec3 w = rng.log_uniform(0.1, 10.0) * at_angle(rng, u, rng.uniform(0.05, 1.0));
+            const Vec3 w = rng.log_uniform(0.1, 10.0) * rng.at_angle(u, rng.uniform(0.05, 1.0));
             expect_t(s, p, w, inf, random_case(k, random_count));
         }
     }

@@ -14,6 +14,7 @@
 
 #include "core/cylinder.h"
 #include "grader/checks/check_support.h"
+#include "grader/checks/random_solids.h"
 
 namespace rt::grader {
 namespace {
@@ -111,25 +112,6 @@ const Vec3 camera{-1.0, 0.0, 1.0};
 // ---- random rays ----------------------------------------------------------------
 constexpr int random_count = 200;
 
-Cylinder random_cylinder(Random& rng) {
-    const double r = rng.log_uniform(1e-2, 1e2);
-    const double h0 = rng.uniform(-3.0, 1.0) * r;
-    return Cylinder(rng.in_cube(100.0), rng.unit_vector(), r, h0, h0 + rng.log_uniform(0.2, 5.0) * r);
-}
-
-// A unit vector that makes an angle with `axis` whose cosine is `cosine`.
-Vec3 at_angle(Random& rng, const Vec3& axis, double cosine) {
-    Vec3 side;
-    do {
-        const Vec3 e = rng.unit_vector();
-        side = e - dot(e, axis) * axis;
-    } while (norm(side) < 1e-3);
-    return cosine * axis + std::sqrt(1.0 - cosine * cosine) * normalize(side);
-}
-
-// A unit vector across the axis a.
-Vec3 across_unit(Random& rng, const Vec3& a) { return at_angle(rng, a, 0.0); }
-
 struct RandomRay {
     Cylinder cylinder;
     Vec3 v, w;
@@ -140,14 +122,14 @@ struct RandomRay {
 // normal there): the cylinder is convex, so no earlier point of the line
 // lies in it, and t is known.
 RandomRay entering_at(Random& rng, const Cylinder& s, const Vec3& p, const Vec3& n) {
-    const Vec3 w = rng.log_uniform(0.1, 10.0) * at_angle(rng, -n, rng.uniform(0.2, 1.0));
+    const Vec3 w = rng.log_uniform(0.1, 10.0) * rng.at_angle(-n, rng.uniform(0.2, 1.0));
     const double t = rng.log_uniform(0.01, 100.0) * s.r / norm(w);
     return {s, p - t * w, w, t};
 }
 
 RandomRay random_side_hit(Random& rng) {
     const Cylinder s = random_cylinder(rng);
-    const Vec3 u = across_unit(rng, s.a);
+    const Vec3 u = rng.at_angle(s.a, 0.0);
     const double h = rng.uniform(s.h0 + 0.02 * (s.h1 - s.h0), s.h1 - 0.02 * (s.h1 - s.h0));
     return entering_at(rng, s, s.c + h * s.a + s.r * u, u);
 }
@@ -155,7 +137,7 @@ RandomRay random_side_hit(Random& rng) {
 RandomRay random_lid_hit(Random& rng) {
     const Cylinder s = random_cylinder(rng);
     const bool top = rng.uniform(0.0, 1.0) < 0.5;
-    const Vec3 p = s.c + (top ? s.h1 : s.h0) * s.a + s.r * rng.uniform(0.0, 0.98) * across_unit(rng, s.a);
+    const Vec3 p = s.c + (top ? s.h1 : s.h0) * s.a + s.r * rng.uniform(0.0, 0.98) * rng.at_angle(s.a, 0.0);
     return entering_at(rng, s, p, top ? s.a : -s.a);
 }
 
@@ -242,7 +224,7 @@ TEST_SUITE("ex12") {
             const Cylinder s = random_cylinder(rng);
             const bool above = rng.uniform(0.0, 1.0) < 0.5;
             const double h = above ? s.h1 + rng.log_uniform(0.02, 5.0) * s.r : s.h0 - rng.log_uniform(0.02, 5.0) * s.r;
-            const Vec3 u = across_unit(rng, s.a);
+            const Vec3 u = rng.at_angle(s.a, 0.0);
             const Vec3 v = s.c + h * s.a - rng.log_uniform(2.0, 50.0) * s.r * u;
             expect_t(s, v, rng.log_uniform(0.1, 10.0) * u, inf, Kind::beyond_ends, random_case(k, random_count));
         }
@@ -253,7 +235,7 @@ TEST_SUITE("ex12") {
         for (int k = 0; k < random_count; ++k) {
             const Cylinder s = random_cylinder(rng);
             const double h = rng.uniform(s.h0 + 0.01 * (s.h1 - s.h0), s.h1 - 0.01 * (s.h1 - s.h0));
-            const Vec3 v = s.c + h * s.a + s.r * rng.uniform(0.0, 0.99) * across_unit(rng, s.a);
+            const Vec3 v = s.c + h * s.a + s.r * rng.uniform(0.0, 0.99) * rng.at_angle(s.a, 0.0);
             expect_t(s, v, rng.log_uniform(0.1, 10.0) * rng.unit_vector(), inf, Kind::inside, random_case(k, random_count));
         }
     }
@@ -275,14 +257,14 @@ TEST_SUITE("ex12") {
             const Cylinder s = random_cylinder(rng);
             Vec3 p, n;
             if (rng.uniform(0.0, 1.0) < 0.6) {
-                n = across_unit(rng, s.a);
+                n = rng.at_angle(s.a, 0.0);
                 p = s.c + rng.uniform(s.h0 + 0.02 * (s.h1 - s.h0), s.h1 - 0.02 * (s.h1 - s.h0)) * s.a + s.r * n;
             } else {
                 const bool top = rng.uniform(0.0, 1.0) < 0.5;
                 n = top ? s.a : -s.a;
-                p = s.c + (top ? s.h1 : s.h0) * s.a + s.r * rng.uniform(0.0, 0.98) * across_unit(rng, s.a);
+                p = s.c + (top ? s.h1 : s.h0) * s.a + s.r * rng.uniform(0.0, 0.98) * rng.at_angle(s.a, 0.0);
             }
-            const Vec3 w = rng.log_uniform(0.1, 10.0) * at_angle(rng, n, rng.uniform(0.05, 1.0));
+            const Vec3 w = rng.log_uniform(0.1, 10.0) * rng.at_angle(n, rng.uniform(0.05, 1.0));
             expect_t(s, p, w, inf, Kind::other, random_case(k, random_count));
         }
     }

@@ -8,6 +8,7 @@
 
 #include "core/cylinder.h"
 #include "grader/checks/check_support.h"
+#include "grader/checks/random_solids.h"
 
 namespace rt::grader {
 namespace {
@@ -46,22 +47,6 @@ void expect_normal(const Cylinder& s, const Vec3& p, const Vec3& expected, Where
 }
 
 const Cylinder sheet_cylinder({5.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 1.0, 0.0, 2.0);
-
-// A unit vector across the axis a.
-Vec3 across_unit(Random& rng, const Vec3& a) {
-    Vec3 side;
-    do {
-        const Vec3 e = rng.unit_vector();
-        side = e - dot(e, a) * a;
-    } while (norm(side) < 1e-3);
-    return normalize(side);
-}
-
-Cylinder random_cylinder(Random& rng) {
-    const double r = rng.log_uniform(1e-2, 1e2);
-    const double h0 = rng.uniform(-3.0, 1.0) * r;
-    return Cylinder(rng.in_cube(100.0), rng.unit_vector(), r, h0, h0 + rng.log_uniform(0.2, 5.0) * r);
-}
 
 }  // namespace
 
@@ -105,7 +90,7 @@ TEST_SUITE("ex13") {
         const int count = 200;
         for (int k = 0; k < count; ++k) {
             const Cylinder s = random_cylinder(rng);
-            const Vec3 u = across_unit(rng, s.a);
+            const Vec3 u = rng.at_angle(s.a, 0.0);
             const double h = rng.uniform(s.h0 + 0.01 * (s.h1 - s.h0), s.h1 - 0.01 * (s.h1 - s.h0));
             expect_normal(s, s.c + h * s.a + s.r * u, u, Where::side, random_case(k, count));
         }
@@ -117,7 +102,7 @@ TEST_SUITE("ex13") {
         for (int k = 0; k < count; ++k) {
             const Cylinder s = random_cylinder(rng);
             const bool top = rng.uniform(0.0, 1.0) < 0.5;
-            const Vec3 p = s.c + (top ? s.h1 : s.h0) * s.a + s.r * rng.uniform(0.0, 0.99) * across_unit(rng, s.a);
+            const Vec3 p = s.c + (top ? s.h1 : s.h0) * s.a + s.r * rng.uniform(0.0, 0.99) * rng.at_angle(s.a, 0.0);
             expect_normal(s, p, top ? s.a : -s.a, Where::lid, random_case(k, count));
         }
     }

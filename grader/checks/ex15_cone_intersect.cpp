@@ -13,6 +13,7 @@
 
 #include "core/cone.h"
 #include "grader/checks/check_support.h"
+#include "grader/checks/random_solids.h"
 
 namespace rt::grader {
 namespace {
@@ -100,21 +101,6 @@ const Vec3 camera{-1.0, 0.0, 1.0};
 // ---- random rays ----------------------------------------------------------------
 constexpr int random_count = 200;
 
-Cone random_cone(Random& rng) {
-    return Cone(rng.in_cube(100.0), rng.unit_vector(), rng.uniform(0.15, 1.2), rng.log_uniform(1e-2, 1e2));
-}
-
-Vec3 at_angle(Random& rng, const Vec3& axis, double cosine) {
-    Vec3 side;
-    do {
-        const Vec3 e = rng.unit_vector();
-        side = e - dot(e, axis) * axis;
-    } while (norm(side) < 1e-3);
-    return cosine * axis + std::sqrt(1.0 - cosine * cosine) * normalize(side);
-}
-
-Vec3 across_unit(Random& rng, const Vec3& a) { return at_angle(rng, a, 0.0); }
-
 struct RandomRay {
     Cone cone;
     Vec3 v, w;
@@ -126,20 +112,20 @@ Vec3 side_point(const Cone& s, double h, const Vec3& u) { return s.apex + h * s.
 Vec3 side_normal(const Cone& s, const Vec3& u) { return std::cos(s.angle) * u - std::sin(s.angle) * s.a; }
 
 RandomRay entering_at(Random& rng, const Cone& s, const Vec3& p, const Vec3& n) {
-    const Vec3 w = rng.log_uniform(0.1, 10.0) * at_angle(rng, -n, rng.uniform(0.2, 1.0));
+    const Vec3 w = rng.log_uniform(0.1, 10.0) * rng.at_angle(-n, rng.uniform(0.2, 1.0));
     const double t = rng.log_uniform(0.01, 100.0) * s.height / norm(w);
     return {s, p - t * w, w, t};
 }
 
 RandomRay random_side_hit(Random& rng) {
     const Cone s = random_cone(rng);
-    const Vec3 u = across_unit(rng, s.a);
+    const Vec3 u = rng.at_angle(s.a, 0.0);
     return entering_at(rng, s, side_point(s, rng.uniform(0.05, 0.98) * s.height, u), side_normal(s, u));
 }
 
 RandomRay random_base_hit(Random& rng) {
     const Cone s = random_cone(rng);
-    const Vec3 p = s.apex + s.height * s.a + s.base_radius() * rng.uniform(0.0, 0.98) * across_unit(rng, s.a);
+    const Vec3 p = s.apex + s.height * s.a + s.base_radius() * rng.uniform(0.0, 0.98) * rng.at_angle(s.a, 0.0);
     return entering_at(rng, s, p, s.a);
 }
 
@@ -219,7 +205,7 @@ TEST_SUITE("ex15") {
         for (int k = 0; k < random_count; ++k) {
             // Lines across the axis beyond the tip, through the mirror cone only.
             const Cone s = random_cone(rng);
-            const Vec3 u = across_unit(rng, s.a);
+            const Vec3 u = rng.at_angle(s.a, 0.0);
             const Vec3 v = s.apex - rng.log_uniform(0.05, 1.0) * s.height * s.a - rng.log_uniform(2.0, 20.0) * s.height * u;
             expect_t(s, v, rng.log_uniform(0.1, 10.0) * u, inf, Kind::mirror_cone, random_case(k, random_count));
         }
@@ -230,7 +216,7 @@ TEST_SUITE("ex15") {
         for (int k = 0; k < random_count; ++k) {
             const Cone s = random_cone(rng);
             const double h = rng.uniform(0.05, 0.99) * s.height;
-            const Vec3 v = s.apex + h * s.a + h * std::tan(s.angle) * rng.uniform(0.0, 0.98) * across_unit(rng, s.a);
+            const Vec3 v = s.apex + h * s.a + h * std::tan(s.angle) * rng.uniform(0.0, 0.98) * rng.at_angle(s.a, 0.0);
             expect_t(s, v, rng.log_uniform(0.1, 10.0) * rng.unit_vector(), inf, Kind::inside, random_case(k, random_count));
         }
     }
@@ -243,14 +229,14 @@ TEST_SUITE("ex15") {
             const Cone s = random_cone(rng);
             Vec3 p, n;
             if (rng.uniform(0.0, 1.0) < 0.6) {
-                const Vec3 u = across_unit(rng, s.a);
+                const Vec3 u = rng.at_angle(s.a, 0.0);
                 p = side_point(s, rng.uniform(0.05, 0.98) * s.height, u);
                 n = side_normal(s, u);
             } else {
-                p = s.apex + s.height * s.a + s.base_radius() * rng.uniform(0.0, 0.98) * across_unit(rng, s.a);
+                p = s.apex + s.height * s.a + s.base_radius() * rng.uniform(0.0, 0.98) * rng.at_angle(s.a, 0.0);
                 n = s.a;
             }
-            const Vec3 w = rng.log_uniform(0.1, 10.0) * at_angle(rng, n, rng.uniform(0.05, 1.0));
+            const Vec3 w = rng.log_uniform(0.1, 10.0) * rng.at_angle(n, rng.uniform(0.05, 1.0));
             expect_t(s, p, w, inf, Kind::other, random_case(k, random_count));
         }
     }

@@ -8,6 +8,7 @@
 
 #include "core/cone.h"
 #include "grader/checks/check_support.h"
+#include "grader/checks/random_solids.h"
 
 namespace rt::grader {
 namespace {
@@ -55,19 +56,6 @@ void expect_normal(const Cone& s, const Vec3& p, const Vec3& expected, Where whe
 // The cone of the sheet: tip at (5, 0, 2), axis down, 45°, standing on z = 0.
 const Cone sheet_cone({5.0, 0.0, 2.0}, {0.0, 0.0, -1.0}, 0.25 * pi, 2.0);
 
-Vec3 across_unit(Random& rng, const Vec3& a) {
-    Vec3 side;
-    do {
-        const Vec3 e = rng.unit_vector();
-        side = e - dot(e, a) * a;
-    } while (norm(side) < 1e-3);
-    return normalize(side);
-}
-
-Cone random_cone(Random& rng) {
-    return Cone(rng.in_cube(100.0), rng.unit_vector(), rng.uniform(0.15, 1.2), rng.log_uniform(1e-2, 1e2));
-}
-
 }  // namespace
 
 TEST_SUITE("ex16") {
@@ -105,7 +93,7 @@ TEST_SUITE("ex16") {
         const int count = 200;
         for (int k = 0; k < count; ++k) {
             const Cone s = random_cone(rng);
-            const Vec3 u = across_unit(rng, s.a);
+            const Vec3 u = rng.at_angle(s.a, 0.0);
             const double h = rng.uniform(0.05, 0.98) * s.height;
             const Vec3 p = s.apex + h * s.a + h * std::tan(s.angle) * u;
             expect_normal(s, p, std::cos(s.angle) * u - std::sin(s.angle) * s.a, Where::side, random_case(k, count));
@@ -117,7 +105,7 @@ TEST_SUITE("ex16") {
         const int count = 200;
         for (int k = 0; k < count; ++k) {
             const Cone s = random_cone(rng);
-            const Vec3 p = s.apex + s.height * s.a + s.base_radius() * rng.uniform(0.0, 0.98) * across_unit(rng, s.a);
+            const Vec3 p = s.apex + s.height * s.a + s.base_radius() * rng.uniform(0.0, 0.98) * rng.at_angle(s.a, 0.0);
             expect_normal(s, p, s.a, Where::base, random_case(k, count));
         }
     }
