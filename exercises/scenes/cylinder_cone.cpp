@@ -22,8 +22,8 @@ RT_SCENE(cylinder_cone, "two cylinders and two cones on a mirroring floor (exerc
     scene.add(rt::Cylinder({4.2, 0.9, 0.45}, {0.866, -0.5, 0.0}, 0.45, -0.9, 0.9, green));
     // A cone standing on its base: the tip at the top, the axis pointing down.
     scene.add(rt::Cone({6.6, 1.0, 2.4}, {0.0, 0.0, -1.0}, 0.4, 2.4, blue));
-    // A cone lying on its side, the tip towards the camera: its axis is
-    // tilted down by its own half-angle, so that one line of its side rests
+    // A cone lying on its side, the tip towards the camera: its axis rises
+    // from the tip by its own half-angle, so that one line of its side rests
     // on the floor.
     scene.add(rt::Cone({3.2, -1.4, 0.0}, {0.906, -0.174, 0.386}, 0.4, 1.3, yellow));
 
