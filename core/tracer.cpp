@@ -1,12 +1,12 @@
 #include "core/tracer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <type_traits>
-#include <variant>
 
 #include "core/fast/accel.h"
+#include "core/robust/surface.h"
 
 namespace rt {
 
@@ -32,42 +32,6 @@ bool is_nearest(const Scene& scene, const Vec3& v, const Vec3& w, const SceneObj
     const Obstacle first = nearest_obstacle(scene, v, w);
     return first.object == &self && first.t == t_self;
 }
-
-namespace {
-
-double largest_of(double a, double b) { return a > b ? a : b; }
-double magnitude_of(const Vec3& x) { return largest_of(std::fabs(x.x), largest_of(std::fabs(x.y), std::fabs(x.z))); }
-
-// How large the numbers that describe an object are: the rounding of a
-// point on it is a few units in the last place of this.
-double size_of(const SceneObject& object) {
-    return std::visit(
-        [](const auto& s) -> double {
-            using Shape = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<Shape, Sphere>) return magnitude_of(s.m) + s.r;
-            else if constexpr (std::is_same_v<Shape, Plane>) return std::fabs(s.d) / norm(s.n);
-            else if constexpr (std::is_same_v<Shape, Box>) return largest_of(magnitude_of(s.lower), magnitude_of(s.upper));
-            else if constexpr (std::is_same_v<Shape, Cylinder>)
-                return magnitude_of(s.c) + s.r + largest_of(std::fabs(s.h0), std::fabs(s.h1));
-            else if constexpr (std::is_same_v<Shape, Cone>) return magnitude_of(s.apex) + s.height + s.base_radius();
-            else {
-                // The mapped shape's size stretched by A (its largest row sum),
-                // plus the shift; times the condition number of A, which is how
-                // much mapping a point into the shape's coordinates and back can
-                // magnify its rounding.
-                auto row_sum = [](const Mat3& M) {
-                    double most = 0.0;
-                    for (const Vec3& row : M.row) most = largest_of(most, std::fabs(row.x) + std::fabs(row.y) + std::fabs(row.z));
-                    return most;
-                };
-                const double stretch = row_sum(s.A);
-                return (magnitude_of(s.b) + stretch * size_of(*s.shape)) * largest_of(1.0, stretch * row_sum(s.A_inv));
-            }
-        },
-        object.shape());
-}
-
-}  // namespace
 
 bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const SceneObject& self) {
     // The ray light + t*(p - light) reaches p at t = 1. The light gets
@@ -104,11 +68,9 @@ bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const S
     // (their images match the reference's). The common case, decided at once.
     if (first.object == &self && 1.0 - first.t < 1e-10) return true;
 
-    auto largest = [](double a, double b) { return a > b ? a : b; };
-    auto magnitude = [&](const Vec3& x) { return largest(std::fabs(x.x), largest(std::fabs(x.y), std::fabs(x.z))); };
-    auto object_magnitude = [](const SceneObject& object) { return size_of(object); };
-    const double size = largest(largest(magnitude(light), magnitude(p)),
-                                largest(object_magnitude(self), object_magnitude(*first.object)));
+    // The size of the numbers involved: the coordinates of the light and of
+    // p, and those that describe the two objects (core/robust/surface.h).
+    const double size = std::max({max_abs(light), max_abs(p), coordinate_scale(self), coordinate_scale(*first.object)});
     const double bound = 64.0 * (std::numeric_limits<double>::epsilon() / 2.0) * size;
     // Beyond 1e-10, and for another object close in front of p (a real
     // contact shadow), the bound decides.
