@@ -35,10 +35,7 @@ bool is_stub_answer(wire::Function f, const std::string& value) {
     wire::Reader in(value);
     if (value.size() == sizeof(double)) {
         const double x = in.f64();
-        const bool intersect = f == wire::Function::sphere_intersect || f == wire::Function::plane_intersect ||
-                               f == wire::Function::box_intersect || f == wire::Function::cylinder_intersect ||
-                               f == wire::Function::cone_intersect || f == wire::Function::transformed_intersect;
-        return intersect ? x == inf : x == 0.0;
+        return wire::answers_t(f) ? x == inf : x == 0.0;
     }
     const Vec3 a = in.vec();
     return a.x == 0.0 && a.y == 0.0 && a.z == 0.0;

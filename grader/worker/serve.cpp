@@ -4,7 +4,6 @@
 
 #include <exception>
 #include <new>
-#include <variant>
 
 #include "core/shading.h"
 #include "grader/worker/channel.h"
@@ -17,10 +16,9 @@ namespace {
 using wire::Function;
 
 // The object of a request, which must have the shape the function belongs to.
-template <class Shape>
-SceneObject shape_of(wire::Reader& in) {
+SceneObject object_for(Function f, wire::Reader& in) {
     SceneObject o = in.object();
-    if (!std::holds_alternative<Shape>(o.shape())) throw wire::WireError("the object has the wrong shape");
+    if (int(o.shape().index()) != wire::function_shape(f)) throw wire::WireError("the object has the wrong shape");
     return o;
 }
 
@@ -33,12 +31,7 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
         case Function::cylinder_intersect:
         case Function::cone_intersect:
         case Function::transformed_intersect: {
-            const SceneObject o = f == Function::sphere_intersect     ? shape_of<Sphere>(in)
-                                  : f == Function::plane_intersect    ? shape_of<Plane>(in)
-                                  : f == Function::box_intersect      ? shape_of<Box>(in)
-                                  : f == Function::cylinder_intersect ? shape_of<Cylinder>(in)
-                                  : f == Function::cone_intersect     ? shape_of<Cone>(in)
-                                                                      : shape_of<Transformed>(in);
+            const SceneObject o = object_for(f, in);
             const Vec3 v = in.vec(), w = in.vec();
             in.expect_end();
             out.f64(o.intersect(v, w));
@@ -50,12 +43,7 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
         case Function::cylinder_get_normal:
         case Function::cone_get_normal:
         case Function::transformed_get_normal: {
-            const SceneObject o = f == Function::sphere_get_normal     ? shape_of<Sphere>(in)
-                                  : f == Function::plane_get_normal    ? shape_of<Plane>(in)
-                                  : f == Function::box_get_normal      ? shape_of<Box>(in)
-                                  : f == Function::cylinder_get_normal ? shape_of<Cylinder>(in)
-                                  : f == Function::cone_get_normal     ? shape_of<Cone>(in)
-                                                                       : shape_of<Transformed>(in);
+            const SceneObject o = object_for(f, in);
             const Vec3 p = in.vec();
             in.expect_end();
             out.vec(o.get_normal(p));

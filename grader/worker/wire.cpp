@@ -59,6 +59,47 @@ int function_exercise(Function f) {
     }
 }
 
+namespace {
+
+// The place of Shape in SceneObject::Shape.
+template <class Shape, std::size_t k = 0>
+constexpr int shape_index() {
+    if constexpr (std::is_same_v<std::variant_alternative_t<k, SceneObject::Shape>, Shape>) return int(k);
+    else return shape_index<Shape, k + 1>();
+}
+
+}  // namespace
+
+int function_shape(Function f) {
+    switch (f) {
+        case Function::sphere_intersect:
+        case Function::sphere_get_normal: return shape_index<Sphere>();
+        case Function::plane_intersect:
+        case Function::plane_get_normal: return shape_index<Plane>();
+        case Function::box_intersect:
+        case Function::box_get_normal: return shape_index<Box>();
+        case Function::cylinder_intersect:
+        case Function::cylinder_get_normal: return shape_index<Cylinder>();
+        case Function::cone_intersect:
+        case Function::cone_get_normal: return shape_index<Cone>();
+        case Function::transformed_intersect:
+        case Function::transformed_get_normal: return shape_index<Transformed>();
+        default: return -1;
+    }
+}
+
+bool answers_t(Function f) {
+    switch (f) {
+        case Function::sphere_intersect:
+        case Function::plane_intersect:
+        case Function::box_intersect:
+        case Function::cylinder_intersect:
+        case Function::cone_intersect:
+        case Function::transformed_intersect: return true;
+        default: return false;
+    }
+}
+
 void Writer::text(std::string_view s) {
     u32(std::uint32_t(s.size()));
     bytes_.append(s.data(), s.size());

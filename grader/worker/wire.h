@@ -49,6 +49,12 @@ inline constexpr int function_count = 16;
 std::string_view function_name(Function f);
 // The exercise a function belongs to (2, 4, 5, ..., 18, 19), 0 for given code.
 int function_exercise(Function f);
+// For a shape's member function (Sphere::intersect, Cone::get_normal, ...):
+// the shape's place in SceneObject::Shape, which the object of the call must
+// have; -1 for the other functions.
+int function_shape(Function f);
+// The intersect functions: they answer a t (and the stub's answer is rt::inf).
+bool answers_t(Function f);
 
 struct WireError : std::runtime_error {
     using std::runtime_error::runtime_error;
