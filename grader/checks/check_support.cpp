@@ -61,6 +61,14 @@ Vec3 Random::in_cube(double half_side) {
     return {x, y, z};
 }
 
+Mat3 random_map(Random& rng, double shear) {
+    const Mat3 turn = Mat3::rotation(rng.unit_vector(), rng.uniform(0.0, 2.0 * pi));
+    const Mat3 stretch = Mat3::scaling(rng.log_uniform(0.3, 3.0), rng.log_uniform(0.3, 3.0), rng.log_uniform(0.3, 3.0));
+    Mat3 sheared;
+    sheared(0, 1) = rng.uniform(-shear, shear), sheared(1, 2) = rng.uniform(-shear, shear);
+    return turn * stretch * sheared;
+}
+
 std::string show_number(double x) {
     if (std::isnan(x)) return "nan";
     if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
@@ -113,6 +121,11 @@ bool float_precision(const Vec3& got, const Vec3& expected, double tolerance) {
 bool close(double got, double expected, double tolerance) {
     if (std::isinf(expected) || std::isinf(got)) return got == expected;
     return std::fabs(got - expected) <= tolerance * std::max(1.0, std::fabs(expected));
+}
+
+bool same_t(double got, double expected, double scale) {
+    if (expected == inf || !std::isfinite(got)) return got == expected;
+    return std::fabs(got - expected) <= 1e-7 * scale;
 }
 
 bool close(const Vec3& got, const Vec3& expected, double tolerance) {

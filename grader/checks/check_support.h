@@ -39,6 +39,11 @@ private:
     std::uint64_t state_;
 };
 
+// A random map for the checks of sheet 11: a turn, a stretch by 0.3 to 3
+// along each axis, and a shear by up to `shear` in two entries; far from
+// singular.
+Mat3 random_map(Random& rng, double shear);
+
 // ---- writing values ---------------------------------------------------------------
 std::string show_number(double x);  // "5", "2.5", "-3.25e-07", "inf", "nan"
 std::string show_vector(const Vec3& a);
@@ -53,6 +58,11 @@ std::string random_case(int index, int count);
 // |got - expected| <= tolerance * max(1, |expected|), and inf only equals inf.
 bool close(double got, double expected, double tolerance = 1e-9);
 bool close(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
+
+// A ray parameter t as the intersect checks compare it: rt::inf only equals
+// rt::inf, NaN equals nothing, and a finite t may be off by 1e-7 of `scale`,
+// the size of the scene along the ray in units of t.
+bool same_t(double got, double expected, double scale);
 
 // Not close, but within what a calculation in float (7 digits) gets: the
 // student computes in float somewhere (common.hint.float says so).

@@ -40,10 +40,7 @@ std::string given(const Plane& plane, const Vec3& v, const Vec3& w) {
 
 void expect_t(const Plane& plane, const Vec3& v, const Vec3& w, double expected, const std::string& which = {}) {
     const double got = plane.intersect(v, w);
-    const bool agrees = expected == inf || !std::isfinite(got)
-                            ? got == expected
-                            : std::fabs(got - expected) <= 1e-7 * scale_of(plane, v, w);
-    if (agrees) return;
+    if (same_t(got, expected, scale_of(plane, v, w))) return;
     const std::string prefix = which.empty() ? std::string() : which + ": ";
     fail_check(diagnose(plane, v, w, got, expected),
                prefix + given(plane, v, w) + ": " + expected_got(show_t(expected), show_t(got)));

@@ -93,8 +93,7 @@ std::string given(const Cylinder& s, const Vec3& v, const Vec3& w) {
 }
 
 bool agrees(const Cylinder& s, const Vec3& v, const Vec3& w, double got, double expected) {
-    if (expected == inf || std::isnan(got) || std::isinf(got)) return got == expected;
-    return std::fabs(got - expected) <= 1e-7 * scale_of(s, v, w);
+    return same_t(got, expected, scale_of(s, v, w));
 }
 
 void expect_t(const Cylinder& s, const Vec3& v, const Vec3& w, double expected, Kind kind, const std::string& which = {}) {

@@ -90,10 +90,7 @@ void expect_t(const MappedBox& m, const Vec3& v, const Vec3& w, const std::strin
     // What is right, from the map's inverse and the check's own slab test.
     const double expected = slab(m.lower, m.upper, t.A_inv * (v - m.b), t.A_inv * w);
     const double got = t.intersect(v, w);
-    const bool agrees = expected == inf || std::isnan(got) || std::isinf(got)
-                            ? got == expected
-                            : std::fabs(got - expected) <= 1e-7 * scale_of(m, v, w);
-    if (agrees) return;
+    if (same_t(got, expected, scale_of(m, v, w))) return;
     const std::string prefix = which.empty() ? std::string() : which + ": ";
     fail_check(diagnose(m, t, v, w, got, expected),
                prefix +
@@ -108,15 +105,6 @@ void expect_t(const MappedBox& m, const Vec3& v, const Vec3& w, const std::strin
 
 const Vec3 camera{-1.0, 0.0, 1.0};
 const Vec3 corner{-1.0, -1.0, -1.0}, opposite{1.0, 1.0, 1.0};
-
-// A map that turns, stretches and shears, far from singular.
-Mat3 random_map(Random& rng) {
-    const Mat3 turn = Mat3::rotation(rng.unit_vector(), rng.uniform(0.0, 2.0 * pi));
-    const Mat3 stretch = Mat3::scaling(rng.log_uniform(0.3, 3.0), rng.log_uniform(0.3, 3.0), rng.log_uniform(0.3, 3.0));
-    Mat3 shear;
-    shear(0, 1) = rng.uniform(-0.5, 0.5), shear(1, 2) = rng.uniform(-0.5, 0.5);
-    return turn * stretch * shear;
-}
 
 }  // namespace
 
@@ -180,7 +168,7 @@ TEST_SUITE("ex18") {
         Random rng("ex18.random_rays");
         const int count = 200;
         for (int k = 0; k < count; ++k) {
-            const MappedBox m{corner, opposite, random_map(rng), rng.in_cube(50.0)};
+            const MappedBox m{corner, opposite, random_map(rng, 0.5), rng.in_cube(50.0)};
             // Towards a random point of the mapped box, from outside it.
             const Vec3 target = m.A * Vec3{rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9)} + m.b;
             const Vec3 w = rng.log_uniform(0.1, 10.0) * rng.unit_vector();
@@ -194,7 +182,7 @@ TEST_SUITE("ex18") {
         const int count = 100;
         for (int k = 0; k < count; ++k) {
             const double size = rng.log_uniform(1e-3, 1e3);
-            const MappedBox m{size * corner, size * opposite, random_map(rng), rng.in_cube(1e4)};
+            const MappedBox m{size * corner, size * opposite, random_map(rng, 0.5), rng.in_cube(1e4)};
             const Vec3 target = m.A * (0.5 * size * Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}) + m.b;
             const Vec3 w = rng.unit_vector();
             expect_t(m, target - rng.log_uniform(5.0, 50.0) * size * w, w, random_case(k, count));

@@ -78,14 +78,6 @@ void expect_normal(const Shape& s, const Mat3& A, const Vec3& b, const Vec3& p_o
 Shape plane(const Vec3& n, double d) { return {false, {}, {}, n, d}; }
 Shape box(const Vec3& lower, const Vec3& upper) { return {true, lower, upper, {}, 0.0}; }
 
-Mat3 random_map(Random& rng) {
-    const Mat3 turn = Mat3::rotation(rng.unit_vector(), rng.uniform(0.0, 2.0 * pi));
-    const Mat3 stretch = Mat3::scaling(rng.log_uniform(0.3, 3.0), rng.log_uniform(0.3, 3.0), rng.log_uniform(0.3, 3.0));
-    Mat3 shear;
-    shear(0, 1) = rng.uniform(-0.8, 0.8), shear(2, 0) = rng.uniform(-0.8, 0.8);
-    return turn * stretch * shear;
-}
-
 // A point of the box's surface, away from its edges.
 Vec3 on_box(Random& rng, const Shape& s) {
     Vec3 q{rng.uniform(0.1, 0.9), rng.uniform(0.1, 0.9), rng.uniform(0.1, 0.9)};
@@ -148,7 +140,7 @@ TEST_SUITE("ex19") {
             Vec3 along = rng.unit_vector();
             along = along - dot(along, n) / dot(n, n) * n;
             const Vec3 p_own = (-s.d / dot(n, n)) * n + rng.uniform(-5.0, 5.0) * along;
-            expect_normal(s, random_map(rng), rng.in_cube(50.0), p_own, random_case(k, count));
+            expect_normal(s, random_map(rng, 0.8), rng.in_cube(50.0), p_own, random_case(k, count));
         }
     }
 
@@ -158,7 +150,7 @@ TEST_SUITE("ex19") {
         for (int k = 0; k < count; ++k) {
             const Vec3 lower = rng.in_cube(10.0);
             const Shape s = box(lower, lower + Vec3{rng.log_uniform(0.1, 10.0), rng.log_uniform(0.1, 10.0), rng.log_uniform(0.1, 10.0)});
-            expect_normal(s, random_map(rng), rng.in_cube(50.0), on_box(rng, s), random_case(k, count));
+            expect_normal(s, random_map(rng, 0.8), rng.in_cube(50.0), on_box(rng, s), random_case(k, count));
         }
     }
 }
