@@ -14,12 +14,6 @@ import json
 import re
 from pathlib import Path
 
-ALL_EXERCISES = (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19)
-COUNTED_BY_DEFAULT = (2, 4, 5, 7, 8, 9, 10)  # sheets 10 and 11 count where the points file says so
-# The columns of the report and the most a student can get: tools/grader-class
-# sets them from the points file.
-EXERCISES = COUNTED_BY_DEFAULT
-MAX_POINTS = 70.0
 SCENES = ("example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone", "affine")
 TITLES = {2: "Sphere::intersect", 4: "Sphere::get_normal", 5: "diffuse_shader", 7: "Plane::intersect",
           8: "Box::get_normal", 9: "reflected_direction", 10: "reflection_shader", 12: "Cylinder::intersect",
@@ -76,9 +70,9 @@ def hint_text(output):
     return ""
 
 
-def mistakes(out, rows):
-    """For each exercise: hint key -> (text, students who got it)."""
-    found = {n: {} for n in EXERCISES}
+def mistakes(out, rows, exercises):
+    """For each exercise that counts: hint key -> (text, students who got it)."""
+    found = {n: {} for n in exercises}
     for row in rows:
         results = out / row["student"] / "results.json"
         if not results.exists():
@@ -102,9 +96,9 @@ def mistakes(out, rows):
     return found
 
 
-def not_implemented(out, rows):
-    """For each exercise: the students whose function is still the stub."""
-    found = {n: set() for n in EXERCISES}
+def not_implemented(out, rows, exercises):
+    """For each exercise that counts: the students whose function is still the stub."""
+    found = {n: set() for n in exercises}
     for row in rows:
         results = out / row["student"] / "results.json"
         if not results.exists():
@@ -116,8 +110,10 @@ def not_implemented(out, rows):
     return found
 
 
-def write_report(out, rows, seed, repo):
+def write_report(out, rows, seed, repo, exercises):
+    """exercises: the exercises that count, in order, each with its points (the points file's)."""
     out = Path(out)
+    most = sum(exercises.values())
     graded = [r for r in rows if r["status"] == "graded" or not r["status"].startswith(("missing", "compile", "grading"))]
     parts = [f"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Class report</title>"
              f"<style>{STYLE}</style></head><body>"]
@@ -127,23 +123,23 @@ def write_report(out, rows, seed, repo):
 
     # ---- the class table ----
     parts.append("<h2>The class</h2><table id=\"grades\"><tr><th class=\"name\">student</th>")
-    parts += [f"<th title=\"{esc(TITLES[n])}\">{n}</th>" for n in EXERCISES]
+    parts += [f"<th title=\"{esc(TITLES[n])}\">{n}</th>" for n in exercises]
     parts.append("<th>total</th><th class=\"name\">status</th></tr>")
     for row in rows:
         parts.append(f"<tr><td class=\"name\"><a href=\"#student-{esc(row['student'])}\">{esc(row['student'])}</a></td>")
-        for n in EXERCISES:
+        for n in exercises:
             value = row[f"ex{n:02d}"]
-            parts.append(f"<td class=\"{cell_class(value, 10)}\" data-exercise=\"{n}\">{points(value)}</td>")
-        parts.append(f"<td class=\"{cell_class(row['total'], MAX_POINTS)}\" data-total=\"1\">{points(row['total'])}</td>"
+            parts.append(f"<td class=\"{cell_class(value, exercises[n])}\" data-exercise=\"{n}\">{points(value)}</td>")
+        parts.append(f"<td class=\"{cell_class(row['total'], most)}\" data-total=\"1\">{points(row['total'])}</td>"
                      f"<td class=\"status\">{esc(row['status'])}</td></tr>")
     parts.append("</table>")
 
     # ---- per exercise: pass rate and the most frequent mistakes ----
-    found = mistakes(out, rows)
-    not_started = not_implemented(out, rows)
+    found = mistakes(out, rows, exercises)
+    not_started = not_implemented(out, rows, exercises)
     parts.append("<h2>What to explain again</h2>")
-    for n in EXERCISES:
-        full = sum(1 for r in graded if r[f"ex{n:02d}"] >= 10 - 1e-9)
+    for n in exercises:
+        full = sum(1 for r in graded if r[f"ex{n:02d}"] >= exercises[n] - 1e-9)
         rate = 100.0 * full / len(graded) if graded else 0.0
         parts.append(f"<h3>Exercise {n}: {esc(TITLES[n])}</h3>"
                      f"<p>Full points: <span class=\"count\">{full} of {len(graded)}</span> ({rate:.0f} %)"
@@ -161,7 +157,7 @@ def write_report(out, rows, seed, repo):
     for row in rows:
         name = row["student"]
         folder = out / name
-        parts.append(f"<div class=\"student\" id=\"student-{esc(name)}\"><h3>{esc(name)}: {points(row['total'])} of {points(MAX_POINTS)}</h3>"
+        parts.append(f"<div class=\"student\" id=\"student-{esc(name)}\"><h3>{esc(name)}: {points(row['total'])} of {points(most)}</h3>"
                      f"<p class=\"who\">{esc(row['status'])}</p>")
         compiler = folder / "compiler.txt"
         if compiler.exists():

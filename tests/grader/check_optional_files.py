@@ -40,11 +40,20 @@ def main(repo):
     four = ("sphere.cpp", "plane.cpp", "box.cpp", "shading.cpp")
     optional = ("cylinder.cpp", "cone.cpp", "transformed.cpp")
 
-    counted, most = grader_class.counted_exercises(repo / "grader" / "points.json")
-    expect(f"points.json counts {counted} ({most} points), not 2-10 (70)", counted == (2, 4, 5, 7, 8, 9, 10) and most == 70)
-    counted, most = grader_class.counted_exercises(repo / "grader" / "points-chapter4.json")
-    expect(f"points-chapter4.json counts {counted} ({most} points), not all thirteen (130)",
-           counted == (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19) and most == 130)
+    counted = grader_class.counted_exercises(repo / "grader" / "points.json")
+    expect(f"points.json counts {counted}, not 2-10 with 10 points each",
+           counted == {n: 10.0 for n in (2, 4, 5, 7, 8, 9, 10)})
+    counted = grader_class.counted_exercises(repo / "grader" / "points-chapter4.json")
+    expect(f"points-chapter4.json counts {counted}, not all thirteen with 10 points each",
+           counted == {n: 10.0 for n in (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19)})
+    with tempfile.TemporaryDirectory() as temporary:
+        # A teacher's file that names only some exercises: the rest keep the course's defaults.
+        partial = Path(temporary) / "points.json"
+        partial.write_text(json.dumps({"exercises": {"2": {"points": 20}, "12": {"counts": True}, "10": {"counts": False}}}),
+                           encoding="utf-8")
+        counted = grader_class.counted_exercises(partial)
+        expect(f"a partial points file counts {counted}",
+               counted == {2: 20.0, 4: 10.0, 5: 10.0, 7: 10.0, 8: 10.0, 9: 10.0, 12: 10.0})
 
     with tempfile.TemporaryDirectory() as temporary:
         work = Path(temporary)
