@@ -5,27 +5,7 @@
 
 namespace rt {
 
-// Exercise 12, right: the side (with the height test), then the lids.
-double Cylinder::intersect(const Vec3& v, const Vec3& w) const {
-    const Vec3 d = v - c;
-    const Vec3 dp = d - dot(d, a) * a, wp = w - dot(w, a) * a;
-    double best = inf;
-    const double A = dot(wp, wp), B = 2.0 * dot(dp, wp), C = dot(dp, dp) - r * r;
-    const double disc = B * B - 4.0 * A * C;
-    if (A > 0.0 && disc >= 0.0) {
-        const double t = (-B - std::sqrt(disc)) / (2.0 * A);
-        const double h = dot(d + t * w, a);
-        if (t > 0.0 && h >= h0 && h <= h1 && dot(w, dp + t * wp) < 0.0) best = t;
-    }
-    const double wa = dot(w, a);
-    if (wa != 0.0) {
-        const double lid = wa > 0.0 ? h0 : h1;  // moving up: the bottom lid; down: the top one
-        const double t = (lid - dot(d, a)) / wa;
-        const Vec3 q = dp + t * wp;
-        if (t > 0.0 && t < best && dot(q, q) <= r * r) best = t;
-    }
-    return best;
-}
+#include "tests/grader/right_cylinder_intersect.inc"
 
 Vec3 Cylinder::get_normal(const Vec3& p) const {
     const double h = dot(p - c, a);
