@@ -10,7 +10,7 @@
 #   robustness    grader --robustness: the stress cases' lesson, never a grade
 #
 # A fixture folder (mutants/NAME/, alternatives/NAME/, faults/NAME/) holds the
-# one exercise file it changes; the worker built for it takes the other three
+# one exercise file it changes; the worker built for it takes the other
 # files from reference/ (rt_add_grader_fixture in grader/CMakeLists.txt), and
 # the judge `grader --worker worker-...` grades it. A "program" below is
 # grader or grader-reference, or a worker target (named worker-...), which
