@@ -70,43 +70,43 @@ def hint_text(output):
     return ""
 
 
-def mistakes(out, rows, exercises):
-    """For each exercise that counts: hint key -> (text, students who got it)."""
-    found = {n: {} for n in exercises}
-    for row in rows:
-        results = out / row["student"] / "results.json"
-        if not results.exists():
-            continue
-        data = json.loads(results.read_text(encoding="utf-8"))
-        for test in data.get("tests", []):
-            tag = test.get("tags", [""])[0]
-            if not tag.startswith("ex") or test.get("status") != "failed":
-                continue
-            extra = test.get("extra_data", {})
-            key = extra.get("hint", "")
-            if not key or extra.get("outcome") == "blocked" or extra.get("not_implemented"):
-                continue  # a stub is no mistake: counted as "not started" instead
-            number = int(tag[2:])
-            if number not in found:
-                continue  # an exercise that does not count for this class
-            text, who = found[number].setdefault(key, [hint_text(test.get("output", "")), set()])
-            who.add(row["student"])
-            if not text:
-                found[number][key][0] = hint_text(test.get("output", ""))
-    return found
-
-
-def not_implemented(out, rows, exercises):
-    """For each exercise that counts: the students whose function is still the stub."""
-    found = {n: set() for n in exercises}
+def exercise_tests(out, rows):
+    """(student, exercise number, test) for every exercise's test in the students' results.json, each file read once."""
+    found = []
     for row in rows:
         results = out / row["student"] / "results.json"
         if not results.exists():
             continue
         for test in json.loads(results.read_text(encoding="utf-8")).get("tests", []):
             tag = test.get("tags", [""])[0]
-            if tag.startswith("ex") and test.get("extra_data", {}).get("not_implemented") and int(tag[2:]) in found:
-                found[int(tag[2:])].add(row["student"])
+            if tag.startswith("ex"):
+                found.append((row["student"], int(tag[2:]), test))
+    return found
+
+
+def mistakes(tests, exercises):
+    """For each exercise that counts: hint key -> (text, students who got it)."""
+    found = {n: {} for n in exercises}
+    for student, number, test in tests:
+        if test.get("status") != "failed" or number not in found:
+            continue  # passed, or an exercise that does not count for this class
+        extra = test.get("extra_data", {})
+        key = extra.get("hint", "")
+        if not key or extra.get("outcome") == "blocked" or extra.get("not_implemented"):
+            continue  # a stub is no mistake: counted as "not started" instead
+        text, who = found[number].setdefault(key, [hint_text(test.get("output", "")), set()])
+        who.add(student)
+        if not text:
+            found[number][key][0] = hint_text(test.get("output", ""))
+    return found
+
+
+def not_implemented(tests, exercises):
+    """For each exercise that counts: the students whose function is still the stub."""
+    found = {n: set() for n in exercises}
+    for student, number, test in tests:
+        if test.get("extra_data", {}).get("not_implemented") and number in found:
+            found[number].add(student)
     return found
 
 
@@ -135,8 +135,9 @@ def write_report(out, rows, seed, repo, exercises):
     parts.append("</table>")
 
     # ---- per exercise: pass rate and the most frequent mistakes ----
-    found = mistakes(out, rows, exercises)
-    not_started = not_implemented(out, rows, exercises)
+    tests = exercise_tests(out, rows)
+    found = mistakes(tests, exercises)
+    not_started = not_implemented(tests, exercises)
     parts.append("<h2>What to explain again</h2>")
     for n in exercises:
         full = sum(1 for r in graded if r[f"ex{n:02d}"] >= exercises[n] - 1e-9)
