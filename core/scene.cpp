@@ -4,10 +4,15 @@
 #include <variant>
 
 #include "core/error.h"
+#include "core/fast/bounds.h"
 
 namespace rt {
 
 Scene& Scene::add(const SceneObject& object) {
+    // A ray inside a transparent object finds its way out by coming back from
+    // beyond the object's bounds (tracer.cpp): a plane has no such bounds.
+    if (object.look().transparency > 0.0 && !bounds_of(object))
+        throw SceneError("Scene: a plane cannot be transparent (it has no inside); use a thin box for a window");
     objects.push_back(object);
     return *this;
 }

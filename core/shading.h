@@ -3,15 +3,18 @@
 // This header is the contract for exercises 5, 9 and 10. The functions are
 // defined in student/shading.cpp (your solution) and reference/shading.cpp
 // (the teacher's), together with SceneObject::shader, which adds up the
-// ambient, diffuse and mirror light and is given complete in both.
+// ambient, diffuse and mirror light (and the light of glass, sheet 12) and
+// is given complete in both.
 #pragma once
 
+#include "core/glass.h"  // refraction_shader, which the given shader calls for glass (sheet 12)
 #include "core/scene.h"
 #include "core/vec3.h"
 
 namespace rt {
 
-// How many mirror reflections in a row the renderer follows at most.
+// How many mirror reflections (and glass surfaces) in a row the renderer
+// follows at most.
 inline constexpr int max_recursion_depth = 5;
 
 // Exercise 5: the brightness of diffuse (Lambert) light at a point with the

@@ -30,6 +30,11 @@ void check_object(const Object& object, const char* what) {
     if (!is_finite(object.color) || !std::isfinite(object.ambient) || !std::isfinite(object.diffuse) ||
         !std::isfinite(object.reflection))
         fail(what, ": color, ambient, diffuse and reflection must be finite numbers");
+    if (!std::isfinite(object.transparency) || !(object.transparency >= 0.0))
+        fail(what, ": transparency must be a finite number >= 0, got ", object.transparency);
+    if (!std::isfinite(object.refractive_index) || !(object.refractive_index > 0.0))
+        fail(what, ": refractive_index must be a finite number > 0 (1.5 for glass in air), got ",
+             object.refractive_index);
 }
 
 Sphere::Sphere(const Vec3& m, double r, const Object& look) : Object(look), m(m), r(r) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/fast/accel.h"
+#include "core/fast/bounds.h"
 #include "core/robust/surface.h"
 
 namespace rt {
@@ -75,6 +76,60 @@ bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const S
     // Beyond 1e-10, and for another object close in front of p (a real
     // contact shadow), the bound decides.
     return !((1.0 - first.t) * facing > bound);
+}
+
+namespace {
+
+// Where the ray v + t*w leaves the transparent object `glass` if v lies
+// inside it; rt::inf if v does not (or the object has no bounds).
+double leaving_distance(const SceneObject& glass, const Vec3& v, const Vec3& w) {
+    const std::optional<Bounds> box = bounds_of(glass);
+    if (!box || !is_finite(v) || !is_finite(w)) return inf;
+    // Beyond the object's bounds: where the ray leaves the bounding box (the
+    // slab test), plus the box's diagonal, so that F is well outside it.
+    double t_far = inf;
+    for (int i = 0; i < 3; ++i) {
+        if (w[i] == 0.0) {
+            if (!(box->lower[i] <= v[i] && v[i] <= box->upper[i])) return inf;  // beside the box: not inside
+            continue;
+        }
+        const double t_out = ((w[i] > 0.0 ? box->upper[i] : box->lower[i]) - v[i]) / w[i];
+        t_far = std::min(t_far, t_out);
+    }
+    if (!(t_far >= 0.0) || !std::isfinite(t_far)) return inf;  // v is not inside the box
+    const double T = t_far + norm(box->size()) / norm(w) + 1.0;
+    const Vec3 far = v + T * w;
+    // The turned-round ray enters the object at F - s*w = v + (T - s)*w: the
+    // exit, if it lies ahead of v. And v is inside only if the ray does not
+    // enter the object itself (a convex object is entered once at most).
+    const double s = glass.intersect(far, -w);
+    if (!(s < T)) return inf;
+    if (glass.intersect(v, w) != inf) return inf;
+    return T - s;
+}
+
+}  // namespace
+
+Obstacle next_surface(const Scene& scene, const Vec3& v, const Vec3& w) {
+    Obstacle next = nearest_obstacle(scene, v, w);
+    for (const SceneObject& object : scene.objects) {
+        if (!(object.look().transparency > 0.0)) continue;
+        const double t = leaving_distance(object, v, w);
+        if (t < next.t) next = {&object, t};
+    }
+    return next;
+}
+
+Vec3 trace_from(const SceneObject& surface, const Vec3& p, const Vec3& w, const Scene& scene, int depth) {
+    // No direction (total internal reflection, a stub): nothing is seen.
+    if (!(dot(w, w) > 0.0) || !is_finite(w)) return {0.0, 0.0, 0.0};
+    // Start a proven distance beside the surface (core/robust/surface.h), on
+    // w's side, so that the ray does not meet the surface it starts on.
+    const Vec3 n = surface.get_normal(p);
+    const Vec3 origin = spawn_origin(surface, p, dot(n, w) < 0.0 ? -n : n);
+    const Obstacle hit = next_surface(scene, origin, w);
+    if (!hit) return {0.0, 0.0, 0.0};
+    return hit.object->shader(origin + hit.t * w, -w, scene, depth);
 }
 
 }  // namespace rt

@@ -34,4 +34,25 @@ bool is_nearest(const Scene& scene, const Vec3& v, const Vec3& w, const SceneObj
 // (see tracer.cpp), so that shadows stay right at every scale.
 bool light_reaches(const Scene& scene, const Vec3& light, const Vec3& p, const SceneObject& self);
 
+// ---- glass (sheet 12) ----------------------------------------------------------
+// A ray inside a glass object meets the object's surface from inside, which
+// intersect() does not report: it finds only where a ray enters an object
+// from outside (exercises 2 and 7). The way out is found by turning the ray
+// round: from a point F beyond the object's bounds, the ray F - s*w comes
+// back and *enters* the object exactly where the original ray leaves it.
+// So the student's own intersect() answers this question too, and the
+// outside-only rule stays as it is.
+
+// The first surface the ray v + t*w meets: where it enters an object
+// (nearest_obstacle), or where it leaves a transparent object it is inside,
+// whichever comes first. For a scene without transparent objects this is
+// nearest_obstacle.
+Obstacle next_surface(const Scene& scene, const Vec3& v, const Vec3& w);
+
+// The colour that a ray starting at the point p on the surface of `surface`
+// in the direction w sees: it starts just beside the surface, on the side w
+// points to (outside or inside), meets the next surface (next_surface) and
+// asks that object's shader, with this depth; black if it meets nothing.
+Vec3 trace_from(const SceneObject& surface, const Vec3& p, const Vec3& w, const Scene& scene, int depth);
+
 }  // namespace rt

@@ -1,7 +1,8 @@
 // Reference solution of exercises 5, 9 and 10, and the shader that adds up
-// the three kinds of light (given).
+// the kinds of light (given).
 #include <algorithm>
 
+#include "core/glass.h"
 #include "core/shading.h"
 #include "core/robust/surface.h"
 #include "core/tracer.h"
@@ -39,15 +40,25 @@ Vec3 SceneObject::shader(const Vec3& p_in, const Vec3& c_in, const Scene& scene,
 
     // Ambient light: the object's own colour, everywhere the same.
     Vec3 color = look.ambient * look.color;
-    // Without diffuse and mirror light that is all: no normal is needed (the
-    // chessboard of example5 is such an object).
+    // Without diffuse, mirror and glass light that is all: no normal is
+    // needed (the chessboard of example5 is such an object).
     const bool diffuse = look.diffuse > 0.0 && !scene.lights.empty();
     const bool mirror = look.reflection > 0.0 && depth > 0;
-    if (!diffuse && !mirror) return color;
+    const bool glass = look.transparency > 0.0;
+    if (!diffuse && !mirror && !glass) return color;
 
-    const Vec3 c = normalize(c_in);             // unit vector back along the incoming ray
-    const Vec3 n = seen_normal(*this, p_in, c);  // outward unit normal at p (get_normal, checked)
-    const Vec3 p = surface_point(*this, p_in, n);  // the hit point, exactly on the surface
+    const Vec3 c = normalize(c_in);  // unit vector back along the incoming ray
+    // Glass can be seen from inside, by a ray on its way out: there the
+    // outward normal faces away from c (seen_normal then decides for -c).
+    const bool from_inside = glass && dot(get_normal(p_in), c) < 0.0;
+    const Vec3 n = seen_normal(*this, p_in, from_inside ? -c : c);  // outward unit normal at p (get_normal, checked)
+    const Vec3 p = surface_point(*this, p_in, n);                   // the hit point, exactly on the surface
+
+    // From inside only the light that passes through the surface is seen.
+    if (from_inside) {
+        if (depth <= 0) return {0.0, 0.0, 0.0};
+        return look.transparency * refraction_shader(c, n, p, *this, scene, depth - 1) * look.color;
+    }
 
     // Diffuse light from every light source that is not hidden behind an object.
     if (diffuse) {
@@ -63,6 +74,11 @@ Vec3 SceneObject::shader(const Vec3& p_in, const Vec3& c_in, const Scene& scene,
         const Vec3 origin = spawn_origin(*this, p, n);  // just outside the surface
         color += look.reflection * reflection_shader(c, n, origin, scene, depth - 1) * look.color;
     }
+
+    // Glass: what it reflects and what it lets through (trace_from starts
+    // each ray a proven distance beside the surface, on its own side).
+    if (glass && depth > 0)
+        color += look.transparency * refraction_shader(c, n, p, *this, scene, depth - 1) * look.color;
     return color;
 }
 

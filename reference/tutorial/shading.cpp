@@ -6,6 +6,7 @@
 // of its robustness lesson; never into render or a student's grader.
 #include <algorithm>
 
+#include "core/glass.h"
 #include "core/shading.h"
 #include "core/tracer.h"
 
@@ -36,6 +37,13 @@ Vec3 SceneObject::shader(const Vec3& p, const Vec3& c_in, const Scene& scene, in
     const Vec3 c = normalize(c_in);  // unit vector back along the incoming ray
     const Vec3 n = get_normal(p);    // outward unit normal at p
 
+    // Glass seen from inside (a ray on its way out, sheet 12): only the light
+    // that passes through its surface.
+    if (look.transparency > 0.0 && dot(n, c) < 0.0) {
+        if (depth <= 0) return {0.0, 0.0, 0.0};
+        return look.transparency * refraction_shader(c, n, p, *this, scene, depth - 1) * look.color;
+    }
+
     // Ambient light: the object's own colour, everywhere the same.
     Vec3 color = look.ambient * look.color;
 
@@ -59,6 +67,10 @@ Vec3 SceneObject::shader(const Vec3& p, const Vec3& c_in, const Scene& scene, in
     // Mirror light: what the reflected ray sees, tinted by the object's colour.
     if (look.reflection > 0.0 && depth > 0)
         color += look.reflection * reflection_shader(c, n, p, scene, depth - 1) * look.color;
+
+    // Glass (sheet 12): what it reflects and what it lets through.
+    if (look.transparency > 0.0 && depth > 0)
+        color += look.transparency * refraction_shader(c, n, p, *this, scene, depth - 1) * look.color;
 
     return color;
 }
