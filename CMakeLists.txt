@@ -174,7 +174,7 @@ message(STATUS "Student code: ${RT_STUDENT_PATH}")
 # and `random` for the checks that need many objects); the grader and its
 # workers link only these. rt_scenes holds every other scene file, yours too;
 # `render` and `render-reference` link both (RT_ALL_SCENES).
-set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random cylinder_cone affine)
+set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random cylinder_cone affine glass)
 set(RT_GRADED_SCENE_SOURCES "")
 foreach(name IN LISTS RT_GRADED_SCENE_NAMES)
   list(APPEND RT_GRADED_SCENE_SOURCES ${PROJECT_SOURCE_DIR}/exercises/scenes/${name}.cpp)

@@ -51,7 +51,8 @@ add_library(grader_core OBJECT
   checks/ex07_plane_intersect.cpp checks/ex08_box_normal.cpp checks/ex09_reflected_direction.cpp
   checks/ex10_reflection_shader.cpp checks/ex12_cylinder_intersect.cpp checks/ex13_cylinder_normal.cpp
   checks/ex15_cone_intersect.cpp checks/ex16_cone_normal.cpp checks/ex18_transformed_ray.cpp
-  checks/ex19_transformed_normal.cpp
+  checks/ex19_transformed_normal.cpp checks/ex22_refracted_direction.cpp checks/ex23_reflectance.cpp
+  checks/ex24_refraction_shader.cpp
   images/image_compare.cpp images/references.cpp images/sha256.cpp
   messages/catalogue.cpp messages/messages.cpp
   report/report.cpp report/report_files.cpp report/index_page.cpp
@@ -144,7 +145,10 @@ function(rt_add_swap_workers worker)
     15 _ZNK2rt4Cone9intersectERKNS_4Vec3ES3_
     16 _ZNK2rt4Cone10get_normalERKNS_4Vec3E
     18 _ZNK2rt11Transformed9intersectERKNS_4Vec3ES3_
-    19 _ZNK2rt11Transformed10get_normalERKNS_4Vec3E)
+    19 _ZNK2rt11Transformed10get_normalERKNS_4Vec3E
+    22 _ZN2rt19refracted_directionERKNS_4Vec3ES2_d
+    23 _ZN2rt11reflectanceEdd
+    24 _ZN2rt17refraction_shaderERKNS_4Vec3ES2_S2_RKNS_11SceneObjectERKNS_5SceneEi)
   # One object per exercise file, K = 0 .. last.
   list(LENGTH RT_EXERCISE_FILES file_count)
   math(EXPR last "${file_count} - 1")
@@ -206,7 +210,7 @@ if(RT_HAVE_REFERENCE)
 endif()
 
 # rt_add_grader_fixture(NAME FILE): a worker whose one exercise file FILE
-# (sphere.cpp, plane.cpp, box.cpp, shading.cpp, cylinder.cpp or cone.cpp by
+# (sphere.cpp, plane.cpp, box.cpp, shading.cpp, cylinder.cpp, cone.cpp, transformed.cpp or glass.cpp by
 # its name) replaces the reference's; the others come from reference/. The self-tests grade
 # it with `grader --worker` it.
 function(rt_add_grader_fixture name file)

@@ -28,12 +28,17 @@ const std::vector<Exercise>& exercises() {
         // normal is exercise 8.
         {18, "ex18", "Transformed::intersect", "transformed.cpp", {"affine"}, {}, 11, false},
         {19, "ex19", "Transformed::get_normal", "transformed.cpp", {"affine"}, {8}, 11, false},
+        // Sheet 12: glass. The shader's checks look through a glass box at
+        // boxes (8) and follow the reflected (9) and refracted rays (22, 23).
+        {22, "ex22", "refracted_direction", "glass.cpp", {"glass_sphere", "glass_box", "air_bubble"}, {}, 12, false},
+        {23, "ex23", "reflectance", "glass.cpp", {"glass_sphere", "glass_box", "air_bubble"}, {}, 12, false},
+        {24, "ex24", "refraction_shader", "glass.cpp", {"glass_sphere", "glass_box", "air_bubble"}, {8, 9, 22, 23}, 12, false},
     };
     return list;
 }
 
 const std::vector<int>& theory_exercises() {
-    static const std::vector<int> list = {1, 3, 6, 11, 14, 17, 20};
+    static const std::vector<int> list = {1, 3, 6, 11, 14, 17, 20, 21, 25};
     return list;
 }
 
@@ -44,6 +49,9 @@ const std::vector<GradedScene>& graded_scenes() {
     static const std::vector<GradedScene> list = {
         // A mapped sphere, two mapped boxes and a mapped cylinder on a floor.
         {"affine", {2, 4, 5, 7, 8, 12, 13, 18, 19}, {2, 4, 5, 7, 8, 12, 13, 18, 19}},
+        // Glass in example5's room: a sphere of air in a glass box (the box's
+        // normal, 8, the sphere's intersect and normal, 2 and 4).
+        {"air_bubble", {2, 4, 5, 7, 8, 9, 22, 23, 24}, {2, 4, 5, 7, 8, 9, 22, 23, 24}},
         // The floor mirrors the cylinders and cones (7, 9, 10), all of it lit (5).
         {"cylinder_cone", {5, 7, 9, 10, 12, 13, 15, 16}, {5, 7, 9, 10, 12, 13, 15, 16}},
         {"example1", {2}, {2, 4}},
@@ -51,6 +59,10 @@ const std::vector<GradedScene>& graded_scenes() {
         {"example3", {2, 4, 5, 7}, {2, 4, 5, 7}},
         {"example4", {5, 7, 8}, {5, 7, 8}},
         {"example5", {2, 4, 5, 7, 9, 10}, {2, 4, 5, 7, 8, 9, 10}},
+        // A glass box and a red ball behind it.
+        {"glass_box", {2, 4, 5, 7, 8, 9, 22, 23, 24}, {2, 4, 5, 7, 8, 9, 22, 23, 24}},
+        // A glass sphere and a red ball; the board's boxes are not lit (8 runs only).
+        {"glass_sphere", {2, 4, 5, 7, 9, 22, 23, 24}, {2, 4, 5, 7, 8, 9, 22, 23, 24}},
         {"main", {2, 4, 5, 7, 8, 9, 10}, {2, 4, 5, 7, 8, 9, 10}},
     };
     return list;

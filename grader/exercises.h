@@ -14,7 +14,7 @@ inline constexpr int grading_width = 320;
 inline constexpr int grading_height = 240;
 
 struct Exercise {
-    int number;                      // as on the sheets: 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19
+    int number;                      // as on the sheets: 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19, 22, 23, 24
     std::string_view id;             // "ex02": test suite, stub marker, message keys
     std::string_view function;       // what the student writes, e.g. "Sphere::intersect"
     std::string_view file;           // where, e.g. "sphere.cpp"
@@ -36,7 +36,7 @@ struct GradedScene {
 
 // All code exercises, in the order of the sheets.
 const std::vector<Exercise>& exercises();
-// The theory exercises (answered on paper): 1, 3, 6, 11, 14, 17, 20.
+// The theory exercises (answered on paper): 1, 3, 6, 11, 14, 17, 20, 21, 25.
 const std::vector<int>& theory_exercises();
 // The scenes of the image checks, sorted by name.
 const std::vector<GradedScene>& graded_scenes();

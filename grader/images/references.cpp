@@ -33,7 +33,13 @@ std::string bits(double x) {
 std::string bits(const Vec3& a) { return bits(a.x) + " " + bits(a.y) + " " + bits(a.z); }
 
 std::string look_of(const Object& o) {
-    return bits(o.color) + " " + bits(o.ambient) + " " + bits(o.diffuse) + " " + bits(o.reflection);
+    std::string look = bits(o.color) + " " + bits(o.ambient) + " " + bits(o.diffuse) + " " + bits(o.reflection);
+    // Glass (sheet 12) only where an object has it: the digests of the scenes
+    // from before stay as they were.
+    const Object plain;
+    if (o.transparency != plain.transparency || o.refractive_index != plain.refractive_index)
+        look += " glass " + bits(o.transparency) + " " + bits(o.refractive_index);
+    return look;
 }
 
 struct Describer {

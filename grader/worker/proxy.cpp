@@ -1,5 +1,5 @@
 // The judge's definitions of the exercise contract (core/sphere.h, plane.h,
-// box.h, cylinder.h, cone.h, shading.h). The judge links these instead of any student or
+// box.h, cylinder.h, cone.h, transformed.h, shading.h, glass.h). The judge links these instead of any student or
 // teacher code: each function sends its inputs to the check's worker and
 // returns the worker's answer. So the checks in grader/checks/ call
 // "the student's function" as they always did, and the student's code runs
@@ -10,6 +10,7 @@
 #include "core/box.h"
 #include "core/cone.h"
 #include "core/cylinder.h"
+#include "core/glass.h"
 #include "core/plane.h"
 #include "core/scene.h"
 #include "core/shading.h"
@@ -113,23 +114,54 @@ Vec3 reflection_shader(const Vec3& c, const Vec3& n, const Vec3& p, const Scene&
     return answer_vector(Function::reflection_shader, out);
 }
 
-Vec3 SceneObject::shader(const Vec3& p, const Vec3& c, const Scene& scene, int depth) const {
-    // The worker rebuilds the scene; this object is named by its place in it.
+namespace {
+
+// A scene and one object of it, by its place; an object outside the scene
+// is sent as one more object of it. (The worker rebuilds the scene, so a
+// call that names an object of it names it by its place.)
+void scene_with(Writer& out, const Scene& scene, const SceneObject& object) {
     const auto found = std::find_if(scene.objects.begin(), scene.objects.end(),
-                                    [this](const SceneObject& o) { return &o == this; });
-    Writer out;
+                                    [&object](const SceneObject& o) { return &o == &object; });
     if (found != scene.objects.end()) {
         out.scene(scene);
         out.u32(std::uint32_t(found - scene.objects.begin()));
-    } else {  // an object outside the scene: sent as a scene of its own plus the rest
-        Scene with_self = scene;
-        with_self.objects.push_back(*this);
-        out.scene(with_self);
-        out.u32(std::uint32_t(with_self.objects.size() - 1));
+    } else {
+        Scene with_object = scene;
+        with_object.objects.push_back(object);
+        out.scene(with_object);
+        out.u32(std::uint32_t(with_object.objects.size() - 1));
     }
+}
+
+}  // namespace
+
+Vec3 SceneObject::shader(const Vec3& p, const Vec3& c, const Scene& scene, int depth) const {
+    Writer out;
+    scene_with(out, scene, *this);
     out.vec(p), out.vec(c);
     out.i32(depth);
     return answer_vector(Function::object_shader, out);
+}
+
+Vec3 refracted_direction(const Vec3& c, const Vec3& n, double eta) {
+    Writer out;
+    out.vec(c), out.vec(n), out.f64(eta);
+    return answer_vector(Function::refracted_direction, out);
+}
+
+double reflectance(double cos_i, double eta) {
+    Writer out;
+    out.f64(cos_i), out.f64(eta);
+    return answer_number(Function::reflectance, out);
+}
+
+Vec3 refraction_shader(const Vec3& c, const Vec3& n, const Vec3& p, const SceneObject& object, const Scene& scene,
+                       int depth) {
+    Writer out;
+    out.vec(c), out.vec(n), out.vec(p);
+    scene_with(out, scene, object);
+    out.i32(depth);
+    return answer_vector(Function::refraction_shader, out);
 }
 
 }  // namespace rt

@@ -5,6 +5,7 @@
 #include <exception>
 #include <new>
 
+#include "core/glass.h"
 #include "core/shading.h"
 #include "grader/worker/channel.h"
 #include "grader/worker/wire.h"
@@ -77,6 +78,29 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
             in.expect_end();
             if (index >= scene.objects.size()) throw wire::WireError("no such object in the scene");
             out.vec(scene.objects[index].shader(p, c, scene, depth));
+            return;
+        }
+        case Function::refracted_direction: {
+            const Vec3 c = in.vec(), n = in.vec();
+            const double eta = in.f64();
+            in.expect_end();
+            out.vec(refracted_direction(c, n, eta));
+            return;
+        }
+        case Function::reflectance: {
+            const double cos_i = in.f64(), eta = in.f64();
+            in.expect_end();
+            out.f64(reflectance(cos_i, eta));
+            return;
+        }
+        case Function::refraction_shader: {
+            const Vec3 c = in.vec(), n = in.vec(), p = in.vec();
+            const Scene scene = in.scene();
+            const std::uint32_t index = in.u32();
+            const int depth = in.i32();
+            in.expect_end();
+            if (index >= scene.objects.size()) throw wire::WireError("no such object in the scene");
+            out.vec(refraction_shader(c, n, p, scene.objects[index], scene, depth));
             return;
         }
     }

@@ -36,6 +36,9 @@ std::string_view function_name(Function f) {
         case Function::cone_get_normal: return "Cone::get_normal";
         case Function::transformed_intersect: return "Transformed::intersect";
         case Function::transformed_get_normal: return "Transformed::get_normal";
+        case Function::refracted_direction: return "refracted_direction";
+        case Function::reflectance: return "reflectance";
+        case Function::refraction_shader: return "refraction_shader";
     }
     return "?";
 }
@@ -55,6 +58,9 @@ int function_exercise(Function f) {
         case Function::cone_get_normal: return 16;
         case Function::transformed_intersect: return 18;
         case Function::transformed_get_normal: return 19;
+        case Function::refracted_direction: return 22;
+        case Function::reflectance: return 23;
+        case Function::refraction_shader: return 24;
         default: return 0;
     }
 }
@@ -109,6 +115,7 @@ void Writer::object(const SceneObject& o) {
     u8(std::uint8_t(o.shape().index()));
     const Object& look = o.look();
     vec(look.color), f64(look.ambient), f64(look.diffuse), f64(look.reflection);
+    f64(look.transparency), f64(look.refractive_index);
     std::visit(
         [&](const auto& s) {
             using Shape = std::decay_t<decltype(s)>;
@@ -185,6 +192,7 @@ SceneObject Reader::object_at_depth(int depth) {
     Object look;
     look.color = vec();
     look.ambient = f64(), look.diffuse = f64(), look.reflection = f64();
+    look.transparency = f64(), look.refractive_index = f64();
     if (kind == 5) {  // Transformed: a map of a shape, which may be mapped itself (a few times at most)
         if (depth >= max_nesting) throw WireError("objects mapped inside each other too deeply");
         Mat3 A;

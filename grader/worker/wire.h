@@ -42,12 +42,15 @@ enum class Function : std::uint8_t {
     cone_get_normal,
     transformed_intersect,
     transformed_get_normal,
+    refracted_direction,
+    reflectance,
+    refraction_shader,
 };
-inline constexpr int function_count = 16;
+inline constexpr int function_count = 19;
 
 // "Sphere::intersect", ... as the student knows it; "?" for no function.
 std::string_view function_name(Function f);
-// The exercise a function belongs to (2, 4, 5, ..., 18, 19), 0 for given code.
+// The exercise a function belongs to (2, 4, 5, ..., 23, 24), 0 for given code.
 int function_exercise(Function f);
 // For a shape's member function (Sphere::intersect, Cone::get_normal, ...):
 // the shape's place in SceneObject::Shape, which the object of the call must
