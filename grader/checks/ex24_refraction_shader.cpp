@@ -200,21 +200,37 @@ TEST_SUITE("ex24") {
     TEST_CASE("ex24.depth_passed_on") {
         // Straight down through the thin slab, for every depth: the light
         // that goes to and fro between its faces, one pass fewer per depth.
+        // A mistake is named only if it gives the student's colour at every depth.
         const Scene scene = straight_slab();
+        struct Mistake {
+            std::string_view hint;
+            int step;
+            bool reflected_inside;
+            double R;
+        };
+        std::vector<Mistake> fitting = {{"ex24.hint.depth_decreased", 2, true, R_straight},
+                                        {"ex24.hint.reflection_shader", 1, false, R_straight},
+                                        {"ex24.hint.swapped", 1, true, 1.0 - R_straight}};
+        bool all_black = true;
+        int first_wrong = 0;
+        Vec3 wrong_expected, wrong_got;
         for (int depth = 1; depth <= max_recursion_depth; ++depth) {
             const Vec3 expected = straight_down(depth, 1, true, R_straight);
             const Vec3 got = refraction_shader(up, up, origin, scene.objects[0], scene, depth);
-            if (close(got, expected, 1e-12)) continue;
-            const std::string_view hint =
-                match(got,
-                      {{"ex24.hint.depth_decreased", straight_down(depth, 2, true, R_straight)},
-                       {"ex24.hint.reflection_shader", straight_down(depth, 1, false, R_straight)},
-                       {"ex24.hint.swapped", straight_down(depth, 1, true, 1.0 - R_straight)},
-                       {"ex24.hint.black", black}},
-                      "ex24.hint.wrong");
-            fail_check(hint, given(up, up, origin, depth, tr("ex24.straight_scene")) + ": " +
-                                 expected_got(show_vector(expected), show_vector(got)));
+            all_black = all_black && got == black;
+            std::erase_if(fitting, [&](const Mistake& m) {
+                return !close(got, straight_down(depth, m.step, m.reflected_inside, m.R), 1e-9);
+            });
+            if (first_wrong == 0 && !close(got, expected, 1e-12))
+                first_wrong = depth, wrong_expected = expected, wrong_got = got;
         }
+        if (first_wrong == 0) return;
+        std::string_view hint = "ex24.hint.wrong";
+        if (!is_finite(wrong_got)) hint = "ex24.hint.nan";
+        else if (all_black) hint = "ex24.hint.black";
+        else if (fitting.size() == 1) hint = fitting.front().hint;
+        fail_check(hint, given(up, up, origin, first_wrong, tr("ex24.straight_scene")) + ": " +
+                             expected_got(show_vector(wrong_expected), show_vector(wrong_got)));
     }
 
     TEST_CASE("ex24.random_rays") {

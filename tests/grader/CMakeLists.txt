@@ -226,6 +226,27 @@ grader_fixture(alternative transformed_plain transformed.cpp)
 grader_fixture(alternative ex18_inverse_each_time transformed.cpp)
 grader_fixture(alternative ex19_rows transformed.cpp)
 
+# Sheet 12: glass (22, 23, 24). Each file has the other two exercises right.
+grader_fixture(mutant ex22_eta_inverted glass.cpp EXERCISE 22 HINT ex22.hint.eta_inverted)
+grader_fixture(mutant ex22_no_total_reflection glass.cpp EXERCISE 22 HINT ex22.hint.no_total_reflection)
+grader_fixture(mutant ex22_c_as_direction glass.cpp EXERCISE 22 HINT ex22.hint.c_as_direction)
+grader_fixture(mutant ex22_cos_for_sin glass.cpp EXERCISE 22 HINT ex22.hint.cos_for_sin)
+grader_fixture(mutant ex23_schlick glass.cpp EXERCISE 23 HINT ex23.hint.schlick)
+grader_fixture(mutant ex23_only_s glass.cpp EXERCISE 23 HINT ex23.hint.only_s)
+grader_fixture(mutant ex23_not_squared glass.cpp EXERCISE 23 HINT ex23.hint.not_squared)
+grader_fixture(mutant ex23_no_total_reflection glass.cpp EXERCISE 23 HINT ex23.hint.no_total_reflection)
+grader_fixture(mutant ex24_swapped glass.cpp EXERCISE 24 HINT ex24.hint.swapped)
+grader_fixture(mutant ex24_eta_inside glass.cpp EXERCISE 24 HINT ex24.hint.eta_inside)
+grader_fixture(mutant ex24_depth_decreased glass.cpp EXERCISE 24 HINT ex24.hint.depth_decreased)
+grader_fixture(mutant ex24_reflection_shader glass.cpp EXERCISE 24 HINT ex24.hint.reflection_shader)
+grader_fixture(mutant ex24_not_turned glass.cpp EXERCISE 24 HINT ex24.hint.from_inside)
+grader_fixture(alternative ex22_angles glass.cpp)
+grader_fixture(alternative ex22_incoming glass.cpp)
+grader_fixture(alternative ex23_angles glass.cpp)
+grader_fixture(alternative ex23_indices glass.cpp)
+grader_fixture(alternative ex24_two_sides glass.cpp)
+grader_fixture(alternative glass_plain glass.cpp)
+
 grader_fixture(fault segfault box.cpp EXERCISE 8 OUTCOME crashed
   REGEX "Box::get_normal .*CRASHED.*SIGSEGV")
 grader_fixture(fault endless_loop plane.cpp EXERCISE 7 OUTCOME timed_out ARGS --timeout 1

@@ -1,0 +1,20 @@
+// Mutant: cos_t from eta² cos_i² instead of eta² sin_i² (exercise 22).
+#include <cmath>
+
+#include "core/glass.h"
+#include "core/shading.h"
+#include "core/tracer.h"
+
+namespace rt {
+
+Vec3 refracted_direction(const Vec3& c, const Vec3& n, double eta) {
+    const double cos_i = dot(n, c);
+    const double k = 1.0 - eta * eta * cos_i * cos_i;  // MISTAKE: cos_i² where 1 - cos_i² belongs
+    if (k < 0.0) return {0.0, 0.0, 0.0};
+    return -eta * c + (eta * cos_i - std::sqrt(k)) * n;
+}
+
+#include "tests/grader/right_reflectance.inc"
+#include "tests/grader/right_refraction_shader.inc"
+
+}  // namespace rt
