@@ -86,7 +86,9 @@ double leaving_distance(const SceneObject& glass, const Vec3& v, const Vec3& w) 
     const std::optional<Bounds> box = bounds_of(glass);
     if (!box || !is_finite(v) || !is_finite(w)) return inf;
     // Beyond the object's bounds: where the ray leaves the bounding box (the
-    // slab test), plus the box's diagonal, so that F is well outside it.
+    // slab test), plus the box's diagonal, so that F is well outside it. (No
+    // fixed length is added: the exit t = T - s keeps its digits only if T is
+    // of the object's size, at every scale of the scene.)
     double t_far = inf;
     for (int i = 0; i < 3; ++i) {
         if (w[i] == 0.0) {
@@ -97,7 +99,7 @@ double leaving_distance(const SceneObject& glass, const Vec3& v, const Vec3& w) 
         t_far = std::min(t_far, t_out);
     }
     if (!(t_far >= 0.0) || !std::isfinite(t_far)) return inf;  // v is not inside the box
-    const double T = t_far + norm(box->size()) / norm(w) + 1.0;
+    const double T = t_far + norm(box->size()) / norm(w);
     const Vec3 far = v + T * w;
     // The turned-round ray enters the object at F - s*w = v + (T - s)*w: the
     // exit, if it lies ahead of v. And v is inside only if the ray does not
@@ -124,9 +126,13 @@ Vec3 trace_from(const SceneObject& surface, const Vec3& p, const Vec3& w, const 
     // No direction (total internal reflection, a stub): nothing is seen.
     if (!(dot(w, w) > 0.0) || !is_finite(w)) return {0.0, 0.0, 0.0};
     // Start a proven distance beside the surface (core/robust/surface.h), on
-    // w's side, so that the ray does not meet the surface it starts on.
+    // w's side, so that the ray does not meet the surface it starts on. The
+    // point is put back onto the surface first: a hit point computed with
+    // the plain formulas may lie further off it than that distance, and a
+    // ray that starts on the wrong side would meet its own surface again.
     const Vec3 n = surface.get_normal(p);
-    const Vec3 origin = spawn_origin(surface, p, dot(n, w) < 0.0 ? -n : n);
+    const Vec3 on_surface = surface_point(surface, p, n);
+    const Vec3 origin = spawn_origin(surface, on_surface, dot(n, w) < 0.0 ? -n : n);
     const Obstacle hit = next_surface(scene, origin, w);
     if (!hit) return {0.0, 0.0, 0.0};
     return hit.object->shader(origin + hit.t * w, -w, scene, depth);

@@ -85,8 +85,8 @@ grader_run("every exercise passes" reference grader-reference 0 all_pass SCORE 7
   REGEX "Sphere::intersect +14/14 +1/1 +passed")
 grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
   REGEX "Alle hier geprüften Aufgaben sind bestanden")
-# Sheets 10 and 11 count once the teacher's points file says so: 130 points.
-grader_run("every exercise passes, sheets 10 and 11 counting" reference grader-reference 0 all_pass SCORE 130
+# Sheets 10 to 12 count once the teacher's points file says so: 160 points.
+grader_run("every exercise passes, sheets 10 to 12 counting" reference grader-reference 0 all_pass SCORE 160
   ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "Cylinder::intersect +14/14 +1/1 +passed")
 
 # The pristine stubs, exactly as a student gets them: a committed copy
@@ -105,7 +105,7 @@ rt_add_worker(worker-stubs grader_pristine_stubs)
 set_target_properties(worker-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
 grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs SCORE 0 VALIDATE "${validate}"
   REGEX "2 Sphere::intersect +[0-9]+/14 +0/1 +not implemented yet")
-grader_run("every code exercise fails, sheets 10 and 11 counting" stubs worker-stubs 1 stubs SCORE 0
+grader_run("every code exercise fails, sheets 10 to 12 counting" stubs worker-stubs 1 stubs SCORE 0
   ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "18 Transformed::intersect +[0-9]+/8 +0/1 +not implemented yet")
 
 # ---- fixtures -----------------------------------------------------------------------------
@@ -476,12 +476,13 @@ grader_cli("help in German" grader 0 "Aufruf: grader" ARGS --help --lang de)
 grader_cli("version" grader 0 "^grader [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version)
 grader_cli("teacher version" grader-reference 0 "^grader-reference [0-9]+[.][0-9]+" ARGS --version)
 grader_cli("teacher help" grader-reference 0 "--regenerate" ARGS --help)
-grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*16  Cone::get_normal.*19  Transformed::get_normal.*Exercises 1, 3, 6, 11, 14, 17, 20 are theory" ARGS --list)
+grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*16  Cone::get_normal.*19  Transformed::get_normal.*24  refraction_shader.*sheet 12.*Exercises 1, 3, 6, 11, 14, 17, 20, 21, 25 are theory" ARGS --list)
 grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +14/14 +1/1 +passed\n\n" ARGS ex02)
 grader_cli("several exercises" grader-reference 0
   "\n +2 Sphere::intersect[^\n]*\n +5 diffuse_shader[^\n]*\n +7 Plane::intersect[^\n]*passed\n\n" ARGS 2 5 7)
 grader_cli("theory exercise" grader 2 "exercise 3 is a theory exercise" ARGS 3)
-grader_cli("unknown exercise" grader 2 "'21' is not an exercise: the code exercises are 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18 and 19" ARGS 21)
+grader_cli("unknown exercise" grader 2 "'26' is not an exercise: the code exercises are 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19, 22, 23 and 24" ARGS 26)
+grader_cli("a theory exercise of sheet 12" grader 2 "exercise 21 is a theory exercise" ARGS 21)
 grader_cli("unknown option" grader 2 "unknown option '--colour'" ARGS --colour)
 grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)
 grader_cli("bad timeout" grader 2 "--timeout expects a number of seconds" ARGS --timeout 0)

@@ -37,7 +37,8 @@ rt::Image render_small(rt::Scene scene) {
 
 TEST_SUITE("numerics: scale invariance") {
     TEST_CASE("the graded scenes look the same at every scale and far from the origin") {
-        for (const std::string name : {"example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone", "affine"}) {
+        for (const std::string name : {"example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone", "affine",
+                                       "glass_sphere", "glass_box", "air_bubble"}) {
             const rt::SceneInfo* info = rt::find_scene(name);
             REQUIRE(info != nullptr);
             const rt::Scene scene = info->make({});
@@ -61,7 +62,8 @@ TEST_SUITE("numerics: scale invariance") {
         // image is allowed to be wrong there, but never NaN and never a crash.
         // Where even the camera's direction cannot be computed, the scene is
         // refused with a SceneError that says so.
-        for (const std::string name : {"example3", "example4", "example5", "main", "cylinder_cone", "affine"}) {
+        for (const std::string name : {"example3", "example4", "example5", "main", "cylinder_cone", "affine", "glass_sphere",
+                                       "air_bubble"}) {
             const rt::Scene scene = rt::find_scene(name)->make({});
             for (const double scale : {1e-300, 1e-200, 1e-160, 1e160, 1e200, 1e300}) {
                 CAPTURE(name);
