@@ -24,11 +24,14 @@ double refracted_sin2(double cos_i, double eta) { return eta * eta * ((1.0 - cos
 // Its length is sqrt(sin_t² + cos_t²) = 1. When eta sin_i > 1 there is no
 // angle with that sine: all the light is reflected.
 Vec3 refracted_direction(const Vec3& c, const Vec3& n, double eta) {
+    const Vec3 none{0.0, 0.0, 0.0};
+    if (!(eta > 0.0) || !std::isfinite(eta)) return none;  // no such material: no refracted ray
     const double cos_i = std::clamp(dot(n, c), 0.0, 1.0);  // rounding may put it a hair outside
     const double sin2_t = refracted_sin2(cos_i, eta);
-    if (!(sin2_t <= 1.0)) return {0.0, 0.0, 0.0};  // total internal reflection (or NaN input)
+    if (!(sin2_t <= 1.0)) return none;  // total internal reflection (or NaN input)
     const double cos_t = std::sqrt(1.0 - sin2_t);
-    return -eta * c + (eta * cos_i - cos_t) * n;
+    const Vec3 d = -eta * c + (eta * cos_i - cos_t) * n;
+    return is_finite(d) ? d : none;  // c or n not unit vectors, far too long
 }
 
 // Exercise 23. Fresnel's equations: the amplitudes reflected for light
@@ -38,7 +41,9 @@ Vec3 refracted_direction(const Vec3& c, const Vec3& n, double eta) {
 // divided through by n2 so that only eta = n1/n2 appears. The energy is the
 // square of the amplitude; unpolarised light is half of each.
 double reflectance(double cos_i_in, double eta) {
+    if (!(eta > 0.0) || !std::isfinite(eta)) return 1.0;  // no such material: nothing gets through
     const double cos_i = std::clamp(cos_i_in, 0.0, 1.0);
+    if (!(cos_i > 0.0)) return 1.0;  // grazing (or NaN): all of it reflected, the limit of the formulas
     const double sin2_t = refracted_sin2(cos_i, eta);
     if (!(sin2_t < 1.0)) return 1.0;  // total internal reflection (also the grazing ray of eta = 1)
     const double cos_t = std::sqrt(1.0 - sin2_t);

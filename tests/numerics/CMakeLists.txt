@@ -3,7 +3,7 @@
 # the scale-invariance renders of the six scenes at 160 x 120.
 add_executable(rt_numerics_tests
   ${PROJECT_SOURCE_DIR}/tests/test_main.cpp
-  test_scale_invariance.cpp test_stress.cpp test_kernels.cpp test_cylinder_cone.cpp)
+  test_scale_invariance.cpp test_stress.cpp test_kernels.cpp test_cylinder_cone.cpp test_glass.cpp)
 target_link_libraries(rt_numerics_tests PRIVATE rt_stress_compared rt_stress rt_reference rt_graded_scenes rt_core doctest::doctest)
 doctest_discover_tests(rt_numerics_tests
   TEST_PREFIX "numerics: "
