@@ -63,7 +63,7 @@ endif()
 # change no pixel; core/robust/ the numerics reference/ relies on.
 add_library(rt_core STATIC
   core/camera.cpp core/image.cpp core/parallel.cpp core/renderer.cpp core/sampler.cpp core/scene.cpp
-  core/scene_registry.cpp core/shapes.cpp core/tracer.cpp
+  core/grid.cpp core/scene_registry.cpp core/shapes.cpp core/tracer.cpp
   core/fast/accel.cpp core/fast/bounds.cpp core/fast/bvh.cpp core/fast/direction_buffer.cpp
   core/fast/exposure_table.cpp core/fast/zlib_stream.cpp)
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -73,7 +73,7 @@ target_link_libraries(rt_core PRIVATE PNG::PNG ZLIB::ZLIB)
 # ---- the two implementations of the exercise contract -------------------------
 # OBJECT libraries: their definitions go straight into each program, so the
 # core's calls to Sphere::intersect & co. always find them.
-set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp cylinder.cpp cone.cpp transformed.cpp glass.cpp)
+set(RT_EXERCISE_FILES sphere.cpp plane.cpp box.cpp shading.cpp cylinder.cpp cone.cpp transformed.cpp glass.cpp grid.cpp)
 list(TRANSFORM RT_EXERCISE_FILES REPLACE "\\.cpp$" "" OUTPUT_VARIABLE RT_EXERCISE_PARTS)  # sphere plane ...
 
 # The student edition (tools/make-student-edition) has no reference/: then
@@ -94,7 +94,7 @@ target_link_libraries(rt_reference PUBLIC rt_core)
 # the contract: rt_naive with the tutorial's shadow test (the bench),
 # rt_naive_student with the engine's, as a student who solved the exercises
 # with the tutorial's formulas has it (tests/numerics, the grader's lesson).
-# (Where the tutorial's way is the teacher's, as for transformed.cpp and glass.cpp, reference/'s file serves.)
+# (Where the tutorial's way is the teacher's, as for transformed.cpp, glass.cpp and grid.cpp, reference/'s file serves.)
 set(RT_NAIVE_SOURCES "")
 foreach(file IN LISTS RT_EXERCISE_FILES)
   if(EXISTS ${PROJECT_SOURCE_DIR}/reference/tutorial/${file})
@@ -111,9 +111,9 @@ target_link_libraries(rt_naive_student PUBLIC rt_core)
 endif()
 
 cmake_path(ABSOLUTE_PATH STUDENT_DIR BASE_DIRECTORY ${PROJECT_SOURCE_DIR} NORMALIZE OUTPUT_VARIABLE RT_STUDENT_PATH)
-# The files of sheets 10 to 12 are optional in a student's folder: without
+# The files of sheets 10 to 13 are optional in a student's folder: without
 # them the course's own stubs stand in (their exercises are then not implemented).
-set(RT_OPTIONAL_EXERCISE_FILES cylinder.cpp cone.cpp transformed.cpp glass.cpp)
+set(RT_OPTIONAL_EXERCISE_FILES cylinder.cpp cone.cpp transformed.cpp glass.cpp grid.cpp)
 set(RT_STUDENT_SOURCES "")
 foreach(file IN LISTS RT_EXERCISE_FILES)
   if(EXISTS ${RT_STUDENT_PATH}/${file})
@@ -123,7 +123,7 @@ foreach(file IN LISTS RT_EXERCISE_FILES)
     list(APPEND RT_STUDENT_SOURCES ${PROJECT_SOURCE_DIR}/student/${file})
   else()
     message(FATAL_ERROR "STUDENT_DIR=${STUDENT_DIR}: ${RT_STUDENT_PATH}/${file} does not exist. "
-                        "The folder must hold ${RT_EXERCISE_FILES} (those of sheets 10 to 12, ${RT_OPTIONAL_EXERCISE_FILES}, may be left out).")
+                        "The folder must hold ${RT_EXERCISE_FILES} (those of sheets 10 to 13, ${RT_OPTIONAL_EXERCISE_FILES}, may be left out).")
   endif()
 endforeach()
 # The student's files see only the contract: a copy of core/'s headers is
@@ -174,7 +174,7 @@ message(STATUS "Student code: ${RT_STUDENT_PATH}")
 # and `random` for the checks that need many objects); the grader and its
 # workers link only these. rt_scenes holds every other scene file, yours too;
 # `render` and `render-reference` link both (RT_ALL_SCENES).
-set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random cylinder_cone affine glass)
+set(RT_GRADED_SCENE_NAMES example1 example2 example3 example4 example5 main random cylinder_cone affine glass grid)
 set(RT_GRADED_SCENE_SOURCES "")
 foreach(name IN LISTS RT_GRADED_SCENE_NAMES)
   list(APPEND RT_GRADED_SCENE_SOURCES ${PROJECT_SOURCE_DIR}/exercises/scenes/${name}.cpp)

@@ -11,6 +11,7 @@
 
 #include "core/fast/accel.h"
 #include "core/fast/exposure_table.h"
+#include "core/grid.h"
 #include "core/parallel.h"
 #include "core/sampler.h"
 #include "core/tracer.h"
@@ -134,7 +135,9 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     const int tiles = ((image.width + tile_width - 1) / tile_width) * ((image.height + tile_height - 1) / tile_height);
 
     // Built once, before the threads start; read by all of them.
-    const std::unique_ptr<const Accel> accel = options.accelerate ? std::make_unique<const Accel>(scene) : nullptr;
+    const std::unique_ptr<const Grid> grid = options.student_grid ? std::make_unique<const Grid>(make_grid(scene)) : nullptr;
+    const std::unique_ptr<const Accel> accel =
+        options.accelerate && !grid ? std::make_unique<const Accel>(scene) : nullptr;
     const TileRenderer renderer(scene, options, image);
     const long long pixels = (long long)image.width * image.height;
 
@@ -142,16 +145,23 @@ Image render(const Scene& scene, const RenderOptions& options, RenderStats* stat
     // to any number of threads gives the same image.
     std::atomic<long long> pixels_done{0};
     std::atomic<long long> nan_pixels{0};
+    std::atomic<std::uint64_t> intersect_calls{0};
     parallel_for(tiles, options.threads, [&](int k, int thread) {
         const UseAccel use(scene, accel.get());
+        const UseGrid use_grid(scene, grid.get());
         const Tile tile = tile_number(k, image);
+        const std::uint64_t calls_before = IntersectCounter::calls();
         nan_pixels += renderer.render(tile);
+        intersect_calls += IntersectCounter::calls() - calls_before;
         const long long done = pixels_done += (long long)tile.rows * tile.columns;
         if (thread == 0 && options.progress) options.progress(int(done * image.height / pixels), image.height);
     });
     if (options.progress) options.progress(image.height, image.height);
 
-    if (stats) stats->nan_pixels = nan_pixels;
+    if (stats) {
+        stats->nan_pixels = nan_pixels;
+        stats->intersect_calls = intersect_calls;
+    }
     return image;
 }
 

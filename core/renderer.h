@@ -25,6 +25,10 @@ struct RenderOptions {
     // With one thread this is the "brute-force path" the benchmarks compare
     // with; the image is the same either way.
     bool accelerate = true;
+    // true: search with your grid of sheet 13 (make_grid, grid_nearest)
+    // instead of the engine's own search (render --grid). The image is the
+    // same if the grid is right.
+    bool student_grid = false;
     // Called now and then with the number of finished rows (from one thread
     // at a time); for progress bars. May be empty.
     std::function<void(int rows_done, int rows_total)> progress;
@@ -33,6 +37,9 @@ struct RenderOptions {
 // What the renderer noticed while rendering.
 struct RenderStats {
     long long nan_pixels = 0;  // pixels whose colour was NaN (drawn magenta)
+    // How many times the objects' intersect was called, for every ray of
+    // the picture (camera, shadow and mirror rays): the work of the search.
+    std::uint64_t intersect_calls = 0;
 };
 
 // The colour the ray sees before exposure: the shader of the nearest

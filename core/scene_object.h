@@ -8,6 +8,7 @@
 // object has intersect, get_normal and shader", without virtual functions.
 #pragma once
 
+#include <cstdint>
 #include <variant>
 
 #include "core/box.h"
@@ -21,6 +22,18 @@
 namespace rt {
 
 struct Scene;
+
+// How many times SceneObject::intersect has been called on this thread: the
+// work of a search, as `render --grid` and the grader's checks of sheet 13
+// count it. Only SceneObject counts; nobody else can change the number.
+class IntersectCounter {
+public:
+    static std::uint64_t calls() { return calls_; }
+
+private:
+    friend class SceneObject;
+    static inline thread_local std::uint64_t calls_ = 0;
+};
 
 class SceneObject {
 public:
@@ -37,6 +50,7 @@ public:
 
     // The nearest t > 0 at which the ray v + t*w enters this object, or rt::inf.
     double intersect(const Vec3& v, const Vec3& w) const {
+        ++IntersectCounter::calls_;
         return std::visit([&](const auto& s) { return s.intersect(v, w); }, shape_);
     }
 

@@ -7,11 +7,13 @@
 
 #include "core/fast/accel.h"
 #include "core/fast/bounds.h"
+#include "core/grid.h"
 #include "core/robust/surface.h"
 
 namespace rt {
 
 Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w) {
+    if (const Grid* grid = grid_for(scene)) return grid_nearest(*grid, scene, v, w);  // render --grid (sheet 13)
     if (const Accel* accel = accel_for(scene)) return accel->nearest(v, w);
     Obstacle nearest;
     for (const SceneObject& object : scene.objects) {

@@ -19,7 +19,8 @@ struct Obstacle {
 // Asks every object of the scene for its intersect(v, w) and keeps the
 // smallest t. On a tie the object that comes first in the list wins.
 // (During render() a prepared scene, core/fast/accel.h, gives the same answer
-// without asking the objects the ray cannot reach.)
+// without asking the objects the ray cannot reach; with render --grid your
+// grid of sheet 13 does, core/grid.h.)
 Obstacle nearest_obstacle(const Scene& scene, const Vec3& v, const Vec3& w);
 
 // Given t_self = self.intersect(v, w): is `self` the nearest obstacle on the

@@ -34,7 +34,8 @@ add_library(edition_pristine_stubs OBJECT
   ${PROJECT_SOURCE_DIR}/tests/grader/stubs/sphere.cpp ${PROJECT_SOURCE_DIR}/tests/grader/stubs/plane.cpp
   ${PROJECT_SOURCE_DIR}/tests/grader/stubs/box.cpp ${PROJECT_SOURCE_DIR}/tests/grader/stubs/shading.cpp
   ${PROJECT_SOURCE_DIR}/tests/grader/stubs/cylinder.cpp ${PROJECT_SOURCE_DIR}/tests/grader/stubs/cone.cpp
-  ${PROJECT_SOURCE_DIR}/tests/grader/stubs/transformed.cpp ${PROJECT_SOURCE_DIR}/tests/grader/stubs/glass.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/grader/stubs/transformed.cpp ${PROJECT_SOURCE_DIR}/tests/grader/stubs/glass.cpp
+  ${PROJECT_SOURCE_DIR}/tests/grader/stubs/grid.cpp)
 target_link_libraries(edition_pristine_stubs PUBLIC rt_core)
 target_compile_options(edition_pristine_stubs PRIVATE $<$<NOT:$<CXX_COMPILER_ID:MSVC>>:-Wno-unused-parameter>)
 rt_add_worker(edition-worker-stubs edition_pristine_stubs)

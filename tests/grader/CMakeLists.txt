@@ -96,7 +96,8 @@ add_library(grader_pristine_stubs OBJECT
   ${CMAKE_CURRENT_SOURCE_DIR}/stubs/sphere.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/plane.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stubs/box.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/shading.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cylinder.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/cone.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/transformed.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/glass.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/transformed.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stubs/glass.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stubs/grid.cpp)
 target_link_libraries(grader_pristine_stubs PUBLIC rt_core)
 if(NOT MSVC)
   target_compile_options(grader_pristine_stubs PRIVATE -Wno-unused-parameter)

@@ -52,6 +52,8 @@ void usage(std::ostream& out, const char* program) {
         << "  --count N              object count of generated scenes (`random`)\n"
         << "  --seed S               random seed of generated scenes and of --spp (default 1)\n"
         << "  --open                 show the picture with the system's viewer when it is written\n"
+        << "  --grid                 search with your grid of sheet 13 (grid.cpp) and say how many\n"
+        << "                         objects were asked per pixel (compare: --brute-force)\n"
         << "  --compare              write yours | the teacher's picture | where they differ,\n"
         << "                         side by side, and count the pixels that differ\n"
         << "  -h, --help             show this help\n"
@@ -171,6 +173,7 @@ int run(const Options& o, const char* program) {
     // student's may not yet: `render` shows the student's functions as they
     // are, with the plain search; `render-reference` keeps every shortcut.
     options.accelerate = !o.brute_force && !student_build;
+    options.student_grid = o.grid;
     options.samples_per_pixel = o.samples_per_pixel;
     options.seed = o.params.seed;
     options.progress = [&bar](int done, int total) { bar.update(done, total); };
@@ -190,6 +193,9 @@ int run(const Options& o, const char* program) {
         rt::write_png(output, image);
         std::printf("%s: wrote %s (%d x %d) in %.3f s\n", program, output.c_str(), width, height, seconds);
     }
+    if (o.grid || o.brute_force)
+        std::printf("%s asked %.1f objects per pixel (intersect calls, for all rays: camera, shadow, mirror)\n",
+                    o.grid ? "your grid" : "the plain search", double(stats.intersect_calls) / (double(width) * height));
     if (o.open && !rt::cli::open_with_viewer(output))
         std::fprintf(stderr, "note: no picture viewer could be started; open %s yourself\n", output.c_str());
     if (stats.nan_pixels > 0) {

@@ -24,6 +24,7 @@ RenderArgs parse_render_args(const std::vector<std::string>& args) {
         else if (a == "--threads") o.threads = int(parse_integer(a, value(), 1, 1024));
         else if (a == "--spp") o.samples_per_pixel = int(parse_integer(a, value(), 1, 65536));
         else if (a == "--brute-force") o.brute_force = true;
+        else if (a == "--grid") o.grid = true;
         else if (a == "--compare") o.compare = true;
         else if (a == "--open") o.open = true;
         else if (a == "--scale") o.scale = parse_number(a, value());
@@ -35,6 +36,7 @@ RenderArgs parse_render_args(const std::vector<std::string>& args) {
         else throw std::invalid_argument("more than one scene given: '" + o.scene + "' and '" + a + "'");
     }
     if (!(o.scale > 0.0)) throw std::invalid_argument("--scale must be > 0");
+    if (o.brute_force && o.grid) throw std::invalid_argument("--grid and --brute-force are two searches: choose one");
     if (o.brute_force && o.threads > 1)
         throw std::invalid_argument("--brute-force renders with one thread; leave out --threads");
     return o;

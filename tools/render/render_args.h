@@ -18,6 +18,7 @@ struct RenderArgs {
     int threads = 0;
     int samples_per_pixel = 1;  // --spp
     bool brute_force = false;   // --brute-force: the benchmarks' plain search
+    bool grid = false;          // --grid: your grid of sheet 13 as the search
     bool compare = false;       // --compare: beside the teacher's picture of the scene
     bool open = false;          // --open: show the picture with the system's viewer
     double scale = 1.0;
