@@ -789,6 +789,105 @@ def affine():
     return f
 
 
+def refraction():
+    """Refraction (sheet 12), in the plane of c and n. Left: light from the medium
+    n1 (air, above) enters n2 (glass, below) at P. c points back to where the light
+    came from, n is the normal on c's side; c = cos_i n + (c - cos_i n), and the
+    refracted direction d = -eta (c - cos_i n) - cos_t n with sin_t = eta sin_i
+    (exercise 21). Right: from inside the glass at a steeper angle, eta sin_i > 1:
+    there is no refracted ray, all of the light is reflected."""
+    f = Figure(720, 340, 50.0, (230, 170), "Refraction: d = -eta (c - cos_i n) - cos_t n with sin_t = eta sin_i; "
+                                         "beyond the critical angle all the light is reflected")
+    REFRACTED = "#7048e8"
+    L = 2.4  # the unit vectors are drawn L units long
+
+    def angle_of(u):
+        return math.atan2(u[1], u[0])
+
+    def medium(x0, x1, dense_below):
+        """The surface y = 0 from x0 to x1, the glass shaded (below, in both panels)."""
+        a, b = f.px((x0, 0.0)), f.px((x1, -3.2))
+        f.raw(f'<rect x="{fmt(a[0])}" y="{fmt(a[1])}" width="{fmt(b[0] - a[0])}" height="{fmt(b[1] - a[1])}" '
+              f'fill="{FILL}"/>')
+        f.line((x0, 0.0), (x1, 0.0), INK, 2.2)
+        top, bottom = ("n_2", "n_1") if dense_below else ("n_1", "n_2")
+        f.text((x0, 0.0), top, dx=10, dy=-14, size=17)
+        f.text((x0, 0.0), bottom, dx=10, dy=28, size=17)
+
+    # ---- left: air (n1) above, glass (n2) below; eta = n1 / n2 = 1 / 1.5 ----
+    eta = 1.0 / 1.5
+    sin_i = 0.8
+    n = (0.0, 1.0)
+    c = (-sin_i, math.sqrt(1.0 - sin_i * sin_i))
+    cos_i = dot(n, c)
+    across = sub(c, mul(cos_i, n))  # c - cos_i n, of length sin_i
+    cos_t = math.sqrt(1.0 - eta * eta * (1.0 - cos_i * cos_i))
+    d = sub(mul(-eta, across), mul(cos_t, n))  # the formula of exercise 21
+    assert abs(length(d) - 1.0) < 1e-12 and abs(length(sub(d, mul(dot(d, n), n))) - eta * sin_i) < 1e-12
+    P = (0.0, 0.0)
+    medium(-4.0, 3.6, False)
+    f.text((-4.0, 0.0), "n_1 < n_2", dx=10, dy=-132, size=15)
+    f.line((0.0, -3.0), (0.0, 3.0), MUTED, 1, dash="8 3 2 3")  # the normal's line through P
+    # the incoming light, and where it would go unbent (dashed)
+    source = mul(1.25 * L, c)
+    f.line(source, P, RAY, 1.6)
+    f.line(P, mul(-0.9 * L, c), MUTED, 1.2, dash="5 4")
+    f.arrow(P, mul(L, c), RAY)
+    f.text(mul(L, c), "^c", colour=RAY, dx=-24, dy=14)
+    f.arrow(P, mul(L, n), NORMAL)
+    f.text(mul(L, n), "^n", colour=NORMAL, dx=8, dy=4)
+    # c's two parts: cos_i n along the normal, c - cos_i n across it
+    foot_c = mul(L * cos_i, n)
+    f.line(foot_c, mul(L, c), MUTED, 1.2, dash="4 3")
+    f.dot(foot_c, NORMAL, 3.5)
+    f.text(foot_c, "\\cos θ_i ^n", colour=NORMAL, dx=8, dy=18, size=15)
+    f.text(mul(0.5, add(foot_c, mul(L, c))), "^c − \\cos θ_i ^n", anchor="middle", dy=-8, size=15)
+    # the refracted direction d and its two parts
+    f.arrow(P, mul(L, d), REFRACTED)
+    f.text(mul(L, d), "^d", colour=REFRACTED, dx=12, dy=2)
+    foot_d = mul(-L * cos_t, n)
+    f.line(foot_d, mul(L, d), MUTED, 1.2, dash="4 3")
+    f.dot(foot_d, NORMAL, 3.5)
+    f.text(foot_d, "−\\cos θ_t ^n", colour=NORMAL, anchor="end", dx=-8, dy=6, size=15)
+    f.text(foot_d, "−η(^c − \\cos θ_i ^n)", dx=8, dy=30, size=15)
+    # the angles: theta_i between n and c, theta_t between -n and d
+    f.arc(P, 0.8, angle_of(n), angle_of(c))
+    mid = 0.5 * (angle_of(n) + angle_of(c))
+    f.text(mul(1.05, (math.cos(mid), math.sin(mid))), "θ_i", dx=-10, dy=2, size=16)
+    f.arc(P, 0.95, -0.5 * math.pi, angle_of(d))
+    mid = 0.5 * (-0.5 * math.pi + angle_of(d))
+    f.text(mul(1.2, (math.cos(mid), math.sin(mid))), "θ_t", dx=-2, dy=8, size=16)
+    f.dot(P)
+    f.text(P, "^P", dx=8, dy=-8)
+
+    # ---- right: inside the glass (n1, below) towards the air (n2, above), eta = 1.5 ----
+    eta = 1.5
+    sin_i = 0.8
+    assert eta * sin_i > 1.0  # beyond the critical angle: no refracted ray
+    Q = (7.2, 0.0)
+    m = (0.0, -1.0)  # the normal on c's side: into the glass
+    c2 = (-sin_i, -math.sqrt(1.0 - sin_i * sin_i))
+    reflected = sub(mul(2 * dot(m, c2), m), c2)  # exercise 9
+    medium(4.8, 9.6, True)
+    f.text((4.8, 0.0), "n_1 > n_2", dx=10, dy=150, size=15)
+    f.line(add(Q, (0.0, -3.0)), add(Q, (0.0, 2.2)), MUTED, 1, dash="8 3 2 3")
+    f.line(add(Q, mul(1.25 * L, c2)), Q, RAY, 1.6)
+    f.arrow(Q, add(Q, mul(L, c2)), RAY)
+    f.text(add(Q, mul(L, c2)), "^c", colour=RAY, dx=-22, dy=-4)
+    f.arrow(Q, add(Q, mul(0.75 * L, m)), NORMAL)
+    f.text(add(Q, mul(0.75 * L, m)), "^n", colour=NORMAL, dx=8, dy=10)
+    f.arrow(Q, add(Q, mul(L, reflected)), MIRROR)
+    f.text(add(Q, mul(L, reflected)), "^c′", colour=MIRROR, dx=6, dy=-4)
+    f.arc(Q, 0.8, angle_of(c2), angle_of(m))
+    mid = 0.5 * (angle_of(c2) + angle_of(m))
+    f.text(add(Q, mul(1.05, (math.cos(mid), math.sin(mid)))), "θ_i", dx=-12, dy=12, size=16)
+    f.text(add(Q, (1.3, 1.6)), "η \\sin θ_i > 1", anchor="middle", size=15)
+    f.text(add(Q, (1.3, 1.6)), "^d = ^0", anchor="middle", dy=24, size=15)
+    f.dot(Q)
+    f.text(Q, "^P", dx=8, dy=-8)
+    return f
+
+
 FIGURES = {
     "raytracing-en.svg": lambda: raytracing("en"),
     "raytracing-de.svg": lambda: raytracing("de"),
@@ -801,6 +900,7 @@ FIGURES = {
     "mirror.svg": mirror,
     "cylinder.svg": cylinder,
     "affine.svg": affine,
+    "refraction.svg": refraction,
 }
 
 
