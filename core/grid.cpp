@@ -21,7 +21,7 @@ thread_local const Grid* active_grid = nullptr;
 
 }  // namespace
 
-Grid make_grid(const Scene& scene) {
+Grid empty_grid(const Scene& scene) {
     Grid grid;
     std::size_t bounded = 0;
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
@@ -49,6 +49,11 @@ Grid make_grid(const Scene& scene) {
         grid.cell_size[i] = size[i] > 0.0 ? size[i] / *counts[i] : 1.0;  // a flat box: any size, one cell
     }
     grid.cells.assign(std::size_t(grid.nx) * grid.ny * grid.nz, {});
+    return grid;
+}
+
+Grid make_grid(const Scene& scene) {
+    Grid grid = empty_grid(scene);
     fill_grid(grid, scene);
     return grid;
 }

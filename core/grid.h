@@ -44,10 +44,13 @@ struct Grid {
     const std::vector<int>& objects_in(const Cell& c) const { return cells[index(c)]; }
 };
 
-// Given: the grid for a scene. It takes the box around the bounded objects,
-// chooses the number of cells (about twice as many cells as objects, cut
-// into cubes as far as the box allows; sheet 13, exercise 26), notes the
-// unbounded objects, and then calls fill_grid.
+// Given: the empty grid for a scene. It takes the box around the bounded
+// objects, chooses the number of cells (about twice as many cells as
+// objects, cut into cubes as far as the box allows; sheet 13, exercise 26)
+// and notes the unbounded objects; every cell is still empty.
+Grid empty_grid(const Scene& scene);
+
+// Given: empty_grid, then fill_grid: the grid render --grid searches with.
 Grid make_grid(const Scene& scene);
 
 // Given: where the ray v + t*w is inside the box: from t_in to t_out

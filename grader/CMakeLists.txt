@@ -52,7 +52,7 @@ add_library(grader_core OBJECT
   checks/ex10_reflection_shader.cpp checks/ex12_cylinder_intersect.cpp checks/ex13_cylinder_normal.cpp
   checks/ex15_cone_intersect.cpp checks/ex16_cone_normal.cpp checks/ex18_transformed_ray.cpp
   checks/ex19_transformed_normal.cpp checks/ex22_refracted_direction.cpp checks/ex23_reflectance.cpp
-  checks/ex24_refraction_shader.cpp
+  checks/ex24_refraction_shader.cpp checks/ex27_cell_of.cpp checks/ex28_fill_grid.cpp checks/ex29_grid_nearest.cpp
   images/image_compare.cpp images/references.cpp images/sha256.cpp
   messages/catalogue.cpp messages/messages.cpp
   report/report.cpp report/report_files.cpp report/index_page.cpp
@@ -148,7 +148,10 @@ function(rt_add_swap_workers worker)
     19 _ZNK2rt11Transformed10get_normalERKNS_4Vec3E
     22 _ZN2rt19refracted_directionERKNS_4Vec3ES2_d
     23 _ZN2rt11reflectanceEdd
-    24 _ZN2rt17refraction_shaderERKNS_4Vec3ES2_S2_RKNS_11SceneObjectERKNS_5SceneEi)
+    24 _ZN2rt17refraction_shaderERKNS_4Vec3ES2_S2_RKNS_11SceneObjectERKNS_5SceneEi
+    27 _ZN2rt7cell_ofERKNS_4GridERKNS_4Vec3E
+    28 _ZN2rt9fill_gridERNS_4GridERKNS_5SceneE
+    29 _ZN2rt12grid_nearestERKNS_4GridERKNS_5SceneERKNS_4Vec3ES8_)
   # One object per exercise file, K = 0 .. last.
   list(LENGTH RT_EXERCISE_FILES file_count)
   math(EXPR last "${file_count} - 1")

@@ -33,12 +33,18 @@ const std::vector<Exercise>& exercises() {
         {22, "ex22", "refracted_direction", "glass.cpp", {"glass_sphere", "glass_box", "air_bubble"}, {}, 12, false},
         {23, "ex23", "reflectance", "glass.cpp", {"glass_sphere", "glass_box", "air_bubble"}, {}, 12, false},
         {24, "ex24", "refraction_shader", "glass.cpp", {"glass_sphere", "glass_box", "air_bubble"}, {8, 9, 22, 23}, 12, false},
+        // Sheet 13: a grid of one's own. Its pictures are rendered with the
+        // student's grid as the search. Filling the grid calls cell_of (27);
+        // the walk calls it too, and asks spheres (2) and planes (7).
+        {27, "ex27", "cell_of", "grid.cpp", {"grid_chessboard", "grid_random"}, {}, 13, false},
+        {28, "ex28", "fill_grid", "grid.cpp", {"grid_chessboard", "grid_random"}, {27}, 13, false},
+        {29, "ex29", "grid_nearest", "grid.cpp", {"grid_chessboard", "grid_random"}, {2, 7, 27}, 13, false},
     };
     return list;
 }
 
 const std::vector<int>& theory_exercises() {
-    static const std::vector<int> list = {1, 3, 6, 11, 14, 17, 20, 21, 25};
+    static const std::vector<int> list = {1, 3, 6, 11, 14, 17, 20, 21, 25, 26, 30};
     return list;
 }
 
@@ -63,6 +69,9 @@ const std::vector<GradedScene>& graded_scenes() {
         {"glass_box", {2, 4, 5, 7, 8, 9, 22, 23, 24}, {2, 4, 5, 7, 8, 9, 22, 23, 24}},
         // A glass sphere and a red ball; the board's boxes are not lit (8 runs only).
         {"glass_sphere", {2, 4, 5, 7, 9, 22, 23, 24}, {2, 4, 5, 7, 8, 9, 22, 23, 24}},
+        // example5 and random --count 400, searched with the student's grid.
+        {"grid_chessboard", {2, 4, 5, 7, 9, 10, 27, 28, 29}, {2, 4, 5, 7, 8, 9, 10, 27, 28, 29}, true},
+        {"grid_random", {2, 4, 5, 7, 8, 9, 10, 27, 28, 29}, {2, 4, 5, 7, 8, 9, 10, 27, 28, 29}, true},
         {"main", {2, 4, 5, 7, 8, 9, 10}, {2, 4, 5, 7, 8, 9, 10}},
     };
     return list;

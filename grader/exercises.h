@@ -14,7 +14,7 @@ inline constexpr int grading_width = 320;
 inline constexpr int grading_height = 240;
 
 struct Exercise {
-    int number;                      // as on the sheets: 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19, 22, 23, 24
+    int number;                      // as on the sheets: 2, 4, 5, ..., 22, 23, 24, 27, 28, 29
     std::string_view id;             // "ex02": test suite, stub marker, message keys
     std::string_view function;       // what the student writes, e.g. "Sphere::intersect"
     std::string_view file;           // where, e.g. "sphere.cpp"
@@ -32,11 +32,14 @@ struct GradedScene {
     std::string_view name;
     std::vector<int> needs;  // exercises that must be right for the image to be right
     std::vector<int> runs;   // exercises whose code rendering it calls at all (a superset)
+    // Sheet 13: rendered with the student's grid as the search (make_grid,
+    // grid_nearest), and compared with the reference pixel for pixel.
+    bool student_grid = false;
 };
 
 // All code exercises, in the order of the sheets.
 const std::vector<Exercise>& exercises();
-// The theory exercises (answered on paper): 1, 3, 6, 11, 14, 17, 20, 21, 25.
+// The theory exercises (answered on paper): 1, 3, 6, 11, 14, 17, 20, 21, 25, 26, 30.
 const std::vector<int>& theory_exercises();
 // The scenes of the image checks, sorted by name.
 const std::vector<GradedScene>& graded_scenes();

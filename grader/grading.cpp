@@ -217,6 +217,15 @@ std::string bad_colour_text(const CheckedRender& render) {
                                             {"column", std::to_string(render.first_bad_column)}});
 }
 
+// The pictures of sheet 13 are rendered with the student's grid as the
+// search: a right grid gives the plain search's picture exactly, so no
+// pixel may differ at all. Every other picture has the measured tolerance.
+const ImageTolerance exact_tolerance{0, 0};
+const ImageTolerance& tolerance_for(const std::string& scene) {
+    const GradedScene* s = find_graded_scene(scene);
+    return s != nullptr && s->student_grid ? exact_tolerance : image_tolerance;
+}
+
 struct ScenePictures {
     std::vector<std::string> paths;  // render, difference, strip
     Comparison comparison;
@@ -224,7 +233,7 @@ struct ScenePictures {
 
 ScenePictures write_pictures(const std::string& folder, const std::string& scene, const Image& mine, const Image& reference) {
     ScenePictures result;
-    result.comparison = compare_images(mine, reference, image_tolerance);
+    result.comparison = compare_images(mine, reference, tolerance_for(scene));
     const Image difference = difference_picture(mine, reference);
     const Image strip = side_by_side(mine, reference, difference);
     const fs::path base(folder);
@@ -256,10 +265,11 @@ void judge_image(CheckResult& check, const WorkerRender& rendered, const ScenePi
     std::ostringstream share;
     share.precision(percent < 1.0 ? 2 : 3);
     share << percent;
+    const ImageTolerance& tolerance = tolerance_for(entry.scene);
     const std::string numbers = tr("ui.image_numbers", {{"count", group_digits(c.differing)}, {"percent", share.str()},
-                                                        {"levels", std::to_string(image_tolerance.levels)},
+                                                        {"levels", std::to_string(tolerance.levels)},
                                                         {"largest", std::to_string(c.largest)},
-                                                        {"allowed", std::to_string(image_tolerance.pixels)}});
+                                                        {"allowed", std::to_string(tolerance.pixels)}});
     if (r.nan_pixels > 0 || r.infinite_pixels > 0) {
         check.outcome = Outcome::failed, check.hint = "common.hint.bad_colour";
         check.message = with_hint(bad_colour_text(r), check.hint) + "\n" + where;
@@ -612,7 +622,10 @@ void run_scene(const GradingSettings& settings, const References& refs, const st
 // Renders the scene in a worker. Its answer is data: its size and counts
 // are checked before it is used.
 WorkerRender render_in_worker(const GradingSettings& settings, const std::string& scene, const std::string& program) {
-    WorkerProcess worker(program, {"render", scene}, worker_limits(settings.limits), false, wire::max_frame + 4);
+    std::vector<std::string> arguments{"render", scene};
+    if (const GradedScene* graded = find_graded_scene(scene); graded != nullptr && graded->student_grid)
+        arguments.push_back("grid");  // sheet 13: the student's grid is the search
+    WorkerProcess worker(program, arguments, worker_limits(settings.limits), false, wire::max_frame + 4);
     if (!worker.started()) throw std::runtime_error("cannot start the worker that runs the student's code: " + worker.error());
     const WorkerEnd end = worker.finish();
     WorkerRender result;

@@ -145,4 +145,11 @@ std::optional<RecordedFailure> take_failure() {
     return failure;
 }
 
+namespace {
+std::uint64_t grid_intersect_calls = 0;
+}  // namespace
+
+std::uint64_t last_grid_intersect_calls() { return grid_intersect_calls; }
+void set_last_grid_intersect_calls(std::uint64_t calls) { grid_intersect_calls = calls; }
+
 }  // namespace rt::grader

@@ -69,6 +69,13 @@ bool same_t(double got, double expected, double scale);
 bool float_precision(double got, double expected, double tolerance = 1e-9);
 bool float_precision(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
 
+// ---- the work of a search (sheet 13) -----------------------------------------------
+// How many intersect calls the worker's grid_nearest made during the last
+// call of it, as the core counted them there (set by the judge's stand-in,
+// grader/worker/proxy.cpp).
+std::uint64_t last_grid_intersect_calls();
+void set_last_grid_intersect_calls(std::uint64_t calls);
+
 // ---- failing ------------------------------------------------------------------------
 // Ends the running check: `hint` is a catalogue key ("ex02.hint.far_root"),
 // `details` says (in the current language) what was given, expected and got.

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "core/parallel.h"
+#include "core/grid.h"
 #include "core/renderer.h"
 #include "core/shading.h"
 #include "core/tracer.h"
@@ -66,12 +68,16 @@ void merge(CheckedRender& total, const RowStats& part) {
 
 }  // namespace
 
-CheckedRender render_checked(const Scene& scene, int threads) {
+CheckedRender render_checked(const Scene& scene, int threads, bool student_grid) {
     CheckedRender result;
+    const std::optional<Grid> grid = student_grid ? std::optional<Grid>(make_grid(scene)) : std::nullopt;
     result.image = Image(scene.camera.pixels_x(), scene.camera.pixels_y());
     const int rows = result.image.height;
     std::vector<RowStats> stats(std::size_t(thread_count(rows, threads)));  // one per thread
-    parallel_for(rows, threads, [&](int i, int thread) { render_row(scene, i, result.image, stats[std::size_t(thread)]); });
+    parallel_for(rows, threads, [&](int i, int thread) {
+        const UseGrid use(scene, grid ? &*grid : nullptr);
+        render_row(scene, i, result.image, stats[std::size_t(thread)]);
+    });
     for (const RowStats& part : stats) merge(result, part);
     return result;
 }

@@ -27,7 +27,8 @@ struct CheckedRender {
 };
 
 // Renders at the camera's resolution with `threads` threads (0 = one per core).
-// Exceptions from the objects' code are passed on.
-CheckedRender render_checked(const Scene& scene, int threads = 0);
+// With student_grid the search is the student's grid of sheet 13 (make_grid,
+// grid_nearest), else the plain scan. Exceptions from the objects' code are passed on.
+CheckedRender render_checked(const Scene& scene, int threads = 0, bool student_grid = false);
 
 }  // namespace rt::grader

@@ -30,9 +30,18 @@ void describe_end(const WorkerEnd& end, WorkerTrouble& t) {
 }
 
 // What the unchanged stub of f answers: rt::inf for an intersect, 0 for
-// diffuse_shader, the zero vector for the rest.
+// diffuse_shader and reflectance, the cell (0, 0, 0) for cell_of, no object
+// in any cell for fill_grid, "nothing" for grid_nearest, the zero vector for the rest.
 bool is_stub_answer(wire::Function f, const std::string& value) {
     wire::Reader in(value);
+    if (f == wire::Function::cell_of) return value.find_first_not_of('\0') == std::string::npos;
+    if (f == wire::Function::grid_nearest) return in.i32() < 0;
+    if (f == wire::Function::fill_grid) {  // a count of cells, then each cell's count and places
+        const std::uint32_t cells = in.u32();
+        for (std::uint32_t k = 0; k < cells && !in.at_end(); ++k)
+            if (in.u32() != 0) return false;
+        return true;
+    }
     if (value.size() == sizeof(double)) {
         const double x = in.f64();
         return wire::answers_t(f) ? x == inf : x == 0.0;
@@ -124,7 +133,7 @@ std::string WorkerLink::call(wire::Function f, const std::string& request, std::
             throw StudentThrew(what);
         }
         if (status != std::uint8_t(wire::Status::value)) throw wire::WireError("an unknown answer");
-        if (in.remaining() != value_size) throw wire::WireError("an answer of the wrong size");
+        if (value_size != any_size && in.remaining() != value_size) throw wire::WireError("an answer of the wrong size");
         std::string value = answer.substr(answer.size() - std::size_t(in.remaining()));
         if (is_stub_answer(f, value)) ++timing.stub_answers;
         return value;

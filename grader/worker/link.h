@@ -65,6 +65,8 @@ public:
     // bytes (anything else is a malformed answer). Throws WorkerLost or
     // StudentThrew.
     std::string call(wire::Function f, const std::string& request, std::size_t value_size);
+    // For call's value_size: an answer whose length the caller checks itself.
+    static constexpr std::size_t any_size = std::size_t(-1);
 
     void begin_check();
     // Ends the check's worker; what happened during the check.

@@ -1,7 +1,7 @@
 // grader-worker: the program that runs the student's code for the grader.
 //
 //   grader-worker serve                answers calls of the exercise functions
-//   grader-worker render SCENE         renders a graded scene
+//   grader-worker render SCENE [grid]  renders a graded scene (grid: with the student's grid as the search)
 //   grader-worker robustness GROUP SEED   the stress cases of grader --robustness
 //   grader-worker time FUNCTION        how long one call of an exercise function takes
 //
@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
     if (k >= argc) return usage();
     const std::string mode = argv[k];
     if (mode == "serve" && argc == k + 1) return rt::grader::worker::serve(channel);
-    if (mode == "render" && argc == k + 2) return rt::grader::worker::render(channel, argv[k + 1]);
+    if (mode == "render" && argc == k + 2) return rt::grader::worker::render(channel, argv[k + 1], false);
+    if (mode == "render" && argc == k + 3 && std::string(argv[k + 2]) == "grid")
+        return rt::grader::worker::render(channel, argv[k + 1], true);
     if (mode == "time" && argc == k + 2) return rt::grader::worker::timing(channel, argv[k + 1]);
     if (mode == "robustness" && argc == k + 3)
         return rt::grader::worker::robustness(channel, argv[k + 1], std::strtoull(argv[k + 2], nullptr, 10));

@@ -45,14 +45,14 @@ stress::Kernels group_kernels(const std::string& group) {
 
 }  // namespace
 
-int render(Channel& channel, const std::string& scene_name) {
+int render(Channel& channel, const std::string& scene_name, bool student_grid) {
     const SceneInfo* info = find_scene(scene_name);
     if (info == nullptr) return 3;  // the judge asked for a scene this build does not have
     Scene scene = info->make({});
     scene.camera = scene.camera.with_resolution(grading_width, grading_height);
     CheckedRender result;
     std::string what;
-    const bool done = capture(what, [&] { result = render_checked(scene); });
+    const bool done = capture(what, [&] { result = render_checked(scene, 0, student_grid); });
     return channel.write_frame(done ? wire::encode_render(result) : wire::encode_render_exception(what)) ? 0 : 1;
 }
 

@@ -11,11 +11,13 @@
 #include "core/cone.h"
 #include "core/cylinder.h"
 #include "core/glass.h"
+#include "core/grid.h"
 #include "core/plane.h"
 #include "core/scene.h"
 #include "core/shading.h"
 #include "core/sphere.h"
 #include "core/transformed.h"
+#include "grader/checks/check_support.h"
 #include "grader/worker/link.h"
 #include "grader/worker/wire.h"
 
@@ -162,6 +164,45 @@ Vec3 refraction_shader(const Vec3& c, const Vec3& n, const Vec3& p, const SceneO
     scene_with(out, scene, object);
     out.i32(depth);
     return answer_vector(Function::refraction_shader, out);
+}
+
+Cell cell_of(const Grid& grid, const Vec3& p) {
+    Writer out;
+    out.grid(grid);
+    out.vec(p);
+    const std::string value = WorkerLink::get().call(Function::cell_of, out.bytes(), 3 * sizeof(std::int32_t));
+    Reader in(value);
+    Cell c;
+    c.i = in.i32(), c.j = in.i32(), c.k = in.i32();
+    in.expect_end();
+    return c;
+}
+
+void fill_grid(Grid& grid, const Scene& scene) {
+    Writer out;
+    out.grid(grid);
+    out.scene(scene);
+    const std::string value = WorkerLink::get().call(Function::fill_grid, out.bytes(), WorkerLink::any_size);
+    Reader in(value);
+    in.cells(grid, scene.objects.size());  // checked: the judge's own cell count, places in the scene
+    in.expect_end();
+}
+
+Obstacle grid_nearest(const Grid& grid, const Scene& scene, const Vec3& v, const Vec3& w) {
+    Writer out;
+    out.grid(grid);
+    out.scene(scene);
+    out.vec(v), out.vec(w);
+    const std::string value = WorkerLink::get().call(Function::grid_nearest, out.bytes(),
+                                                     sizeof(std::int32_t) + sizeof(double) + sizeof(std::uint64_t));
+    Reader in(value);
+    const std::int32_t place = in.i32();
+    const double t = in.f64();
+    grader::set_last_grid_intersect_calls(in.u64());
+    in.expect_end();
+    if (place < 0) return {};
+    if (std::size_t(place) >= scene.objects.size()) throw grader::wire::WireError("grid_nearest named an object that is not in the scene");
+    return {&scene.objects[std::size_t(place)], t};
 }
 
 }  // namespace rt

@@ -3,9 +3,11 @@
 #include "grader/worker/serve.h"
 
 #include <exception>
+#include <functional>
 #include <new>
 
 #include "core/glass.h"
+#include "core/grid.h"
 #include "core/shading.h"
 #include "grader/worker/channel.h"
 #include "grader/worker/wire.h"
@@ -101,6 +103,43 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
             in.expect_end();
             if (index >= scene.objects.size()) throw wire::WireError("no such object in the scene");
             out.vec(refraction_shader(c, n, p, scene.objects[index], scene, depth));
+            return;
+        }
+        case Function::cell_of: {
+            const Grid grid = in.grid();
+            const Vec3 p = in.vec();
+            in.expect_end();
+            const Cell c = cell_of(grid, p);
+            out.i32(c.i), out.i32(c.j), out.i32(c.k);
+            return;
+        }
+        case Function::fill_grid: {
+            Grid grid = in.grid();
+            const Scene scene = in.scene();
+            in.expect_end();
+            fill_grid(grid, scene);
+            out.cells(grid);
+            return;
+        }
+        case Function::grid_nearest: {
+            const Grid grid = in.grid();
+            const Scene scene = in.scene();
+            const Vec3 v = in.vec(), w = in.vec();
+            in.expect_end();
+            for (const std::vector<int>& cell : grid.cells)
+                for (int place : cell)
+                    if (std::size_t(place) >= scene.objects.size()) throw wire::WireError("a cell names no object of the scene");
+            for (int place : grid.unbounded)
+                if (std::size_t(place) >= scene.objects.size()) throw wire::WireError("an unbounded object not in the scene");
+            const std::uint64_t before = IntersectCounter::calls();
+            const Obstacle hit = grid_nearest(grid, scene, v, w);
+            const std::uint64_t calls = IntersectCounter::calls() - before;
+            const std::less<const SceneObject*> less;
+            const bool in_scene = hit && !less(hit.object, scene.objects.data()) && less(hit.object, scene.objects.data() + scene.objects.size());
+            // An object that is not in the scene (a copy, a pointer made up) is answered as "nothing" with t.
+            out.i32(hit && in_scene ? std::int32_t(hit.object - scene.objects.data()) : -1);
+            out.f64(hit.t);
+            out.u64(calls);
             return;
         }
     }

@@ -14,8 +14,9 @@ namespace rt::grader::worker {
 int serve(Channel& channel);
 
 // Renders the scene at the grading size with the plain search (exact for
-// any student function) and sends one answer (render_answer.h).
-int render(Channel& channel, const std::string& scene);
+// any student function), or with the student's grid of sheet 13 as the
+// search, and sends one answer (render_answer.h).
+int render(Channel& channel, const std::string& scene, bool student_grid);
 
 // Times one exercise function ("Sphere::intersect", ...) on ordinary inputs
 // and sends "CALLS SECONDS" (processor time).

@@ -15,6 +15,8 @@ constexpr std::uint32_t max_objects = 100000;
 // How many maps of maps a message may hold: a scene nests one or two, and
 // the limit keeps a malformed message from recursing the worker's stack away.
 constexpr int max_nesting = 8;
+// More cells along an axis than make_grid ever chooses is a malformed grid.
+constexpr int max_cells_per_axis = 256;
 
 }  // namespace
 
@@ -39,6 +41,9 @@ std::string_view function_name(Function f) {
         case Function::refracted_direction: return "refracted_direction";
         case Function::reflectance: return "reflectance";
         case Function::refraction_shader: return "refraction_shader";
+        case Function::cell_of: return "cell_of";
+        case Function::fill_grid: return "fill_grid";
+        case Function::grid_nearest: return "grid_nearest";
     }
     return "?";
 }
@@ -61,6 +66,9 @@ int function_exercise(Function f) {
         case Function::refracted_direction: return 22;
         case Function::reflectance: return 23;
         case Function::refraction_shader: return 24;
+        case Function::cell_of: return 27;
+        case Function::fill_grid: return 28;
+        case Function::grid_nearest: return 29;
         default: return 0;
     }
 }
@@ -139,6 +147,23 @@ void Writer::scene(const Scene& s) {
     u32(std::uint32_t(s.objects.size()));
     for (const SceneObject& o : s.objects) object(o);
     f64(s.photo_exposure);
+}
+
+void Writer::grid(const Grid& g) {
+    vec(g.box.lower), vec(g.box.upper);
+    i32(g.nx), i32(g.ny), i32(g.nz);
+    vec(g.cell_size);
+    cells(g);
+    u32(std::uint32_t(g.unbounded.size()));
+    for (int place : g.unbounded) i32(place);
+}
+
+void Writer::cells(const Grid& g) {
+    u32(std::uint32_t(g.cells.size()));
+    for (const std::vector<int>& cell : g.cells) {
+        u32(std::uint32_t(cell.size()));
+        for (int place : cell) i32(place);
+    }
 }
 
 void Reader::raw(void* data, std::size_t size) {
@@ -248,6 +273,42 @@ Scene Reader::scene() {
     for (std::uint32_t k = 0; k < objects; ++k) s.objects.push_back(object());
     s.photo_exposure = f64();
     return s;
+}
+
+Grid Reader::grid() {
+    Grid g;
+    g.box.lower = vec(), g.box.upper = vec();
+    g.nx = i32(), g.ny = i32(), g.nz = i32();
+    for (int n : {g.nx, g.ny, g.nz})
+        if (n < 1 || n > max_cells_per_axis) throw WireError("a grid with a wrong number of cells");
+    g.cell_size = vec();
+    const std::size_t cell_count = std::size_t(g.nx) * std::size_t(g.ny) * std::size_t(g.nz);
+    if (cell_count * sizeof(std::uint32_t) > rest_.size()) throw WireError("a grid with more cells than the message holds");
+    g.cells.assign(cell_count, {});
+    cells(g, max_objects);
+    const std::uint32_t unbounded = u32();
+    if (unbounded > max_objects || unbounded * sizeof(std::int32_t) > rest_.size()) throw WireError("too many unbounded objects");
+    for (std::uint32_t k = 0; k < unbounded; ++k) {
+        const std::int32_t place = i32();
+        if (place < 0 || std::uint32_t(place) >= max_objects) throw WireError("an object that is not in the scene");
+        g.unbounded.push_back(place);
+    }
+    return g;
+}
+
+void Reader::cells(Grid& g, std::size_t objects) {
+    if (u32() != g.cells.size()) throw WireError("a grid with the wrong number of cells");
+    for (std::vector<int>& cell : g.cells) {
+        const std::uint32_t count = u32();
+        if (count * sizeof(std::int32_t) > rest_.size()) throw WireError("a cell longer than the message");
+        cell.clear();
+        cell.reserve(count);
+        for (std::uint32_t k = 0; k < count; ++k) {
+            const std::int32_t place = i32();
+            if (place < 0 || std::size_t(place) >= objects) throw WireError("a cell names an object that is not in the scene");
+            cell.push_back(place);
+        }
+    }
 }
 
 void Reader::expect_end() const {

@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/grid.h"
 #include "core/scene.h"
 #include "core/vec3.h"
 
@@ -45,8 +46,11 @@ enum class Function : std::uint8_t {
     refracted_direction,
     reflectance,
     refraction_shader,
+    cell_of,
+    fill_grid,
+    grid_nearest,
 };
-inline constexpr int function_count = 19;
+inline constexpr int function_count = 22;
 
 // "Sphere::intersect", ... as the student knows it; "?" for no function.
 std::string_view function_name(Function f);
@@ -80,6 +84,8 @@ public:
     void text(std::string_view s);
     void object(const SceneObject& o);
     void scene(const Scene& s);
+    void grid(const Grid& g);
+    void cells(const Grid& g);  // only the cells' lists of objects
     const std::string& bytes() const { return bytes_; }
 
 private:
@@ -99,6 +105,10 @@ public:
     std::string text();
     SceneObject object();  // throws WireError also for a shape the core refuses
     Scene scene();
+    Grid grid();
+    // The cells' lists into g (whose cell counts must match); every place
+    // must be below `objects`.
+    void cells(Grid& g, std::size_t objects);
     bool at_end() const { return rest_.empty(); }
     std::size_t remaining() const { return rest_.size(); }
     void expect_end() const;  // throws WireError if bytes are left over

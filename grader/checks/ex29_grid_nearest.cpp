@@ -1,0 +1,212 @@
+// Exercise 29: grid_nearest(grid, scene, v, w), the walk of a ray through
+// the grid (3D-DDA): the same nearest obstacle as the plain search, found by
+// asking only the objects of the cells the ray passes, up to the first cell
+// that holds a hit.
+//
+// The grids here are filled by the judge (exercise 28's answer is not
+// used); the walk calls cell_of (27) and the objects' intersect: boxes
+// (given), spheres (2) and planes (7). The expected answers are the plain
+// search's, nearest_obstacle over every object. The work is the number of
+// intersect calls, counted by the core in the worker.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "core/grid.h"
+#include "core/scene.h"
+#include "core/tracer.h"
+#include "grader/checks/check_support.h"
+
+namespace rt::grader {
+namespace {
+
+Scene empty_scene() { return Scene(Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * pi)); }
+
+// The grid of the scene, filled here: every object in the block of cells
+// from its lower to its upper corner (the teacher's exercise 28).
+Grid judge_grid(const Scene& scene) {
+    Grid g = empty_grid(scene);
+    auto index = [&](const Vec3& p) {
+        int c[3];
+        const int n[3] = {g.nx, g.ny, g.nz};
+        for (int a = 0; a < 3; ++a) {
+            const double cells = std::floor((p[a] - g.box.lower[a]) / g.cell_size[a]);
+            c[a] = cells >= 0.0 ? (cells < n[a] ? int(cells) : n[a] - 1) : 0;
+        }
+        return Cell{c[0], c[1], c[2]};
+    };
+    for (std::size_t place = 0; place < scene.objects.size(); ++place) {
+        const std::optional<Bounds> b = bounds_of(scene.objects[place]);
+        if (!b) continue;
+        const Cell low = index(b->lower), high = index(b->upper);
+        for (int k = low.k; k <= high.k; ++k)
+            for (int j = low.j; j <= high.j; ++j)
+                for (int i = low.i; i <= high.i; ++i) g.objects_in({i, j, k}).push_back(int(place));
+    }
+    return g;
+}
+
+std::string show_hit(const Scene& scene, const Obstacle& hit) {
+    if (!hit) return tr("ex29.nothing");
+    return tr("ex29.object", {{"object", std::to_string(hit.object - scene.objects.data())}, {"t", show_number(hit.t)}});
+}
+
+bool same_hit(const Obstacle& got, const Obstacle& expected) {
+    if (!expected) return !got;
+    return got.object == expected.object && got.t == expected.t;
+}
+
+// The plain search's answer without the unbounded objects, or without the
+// cells' order (the first hit of the first cell that has one, wherever it lies).
+Obstacle without_unbounded(const Scene& scene, const Grid& g, const Vec3& v, const Vec3& w) {
+    Obstacle best;
+    for (std::size_t place = 0; place < scene.objects.size(); ++place) {
+        if (std::find(g.unbounded.begin(), g.unbounded.end(), int(place)) != g.unbounded.end()) continue;
+        const double t = scene.objects[place].intersect(v, w);
+        if (t < best.t) best = {&scene.objects[place], t};
+    }
+    return best;
+}
+
+void expect_hit(const Scene& scene, const Grid& g, const Vec3& v, const Vec3& w, std::string_view scene_key,
+                const std::string& which = {}) {
+    const Obstacle expected = nearest_obstacle(scene, v, w);
+    const Obstacle got = grid_nearest(g, scene, v, w);
+    if (same_hit(got, expected)) return;
+    std::string_view hint = "ex29.hint.wrong";
+    if (got && !is_finite(Vec3{got.t, 0, 0})) hint = "ex29.hint.nan";
+    else if (!got) hint = "ex29.hint.missed";
+    else if (expected && got.object != expected.object && got.t == expected.t) hint = "ex29.hint.tie";
+    else if (expected && same_hit(got, without_unbounded(scene, g, v, w))) hint = "ex29.hint.unbounded";
+    else if (expected && got.t > expected.t) hint = "ex29.hint.stopped_early";
+    const std::string prefix = which.empty() ? std::string() : which + ": ";
+    fail_check(hint, prefix + tr("ex29.given", {{"v", show_vector(v)}, {"w", show_vector(w)}, {"scene", tr(std::string(scene_key))}}) +
+                         ": " + expected_got(show_hit(scene, expected), show_hit(scene, got)));
+}
+
+// A row of eight unit boxes along x, and a long thin box over all of them
+// whose top lies higher; for the trap of a hit that lies in a later cell.
+Scene row_scene() {
+    Scene scene = empty_scene();
+    for (int k = 0; k < 8; ++k) scene.add(Box({k * 2.0, 0, 0}, {k * 2.0 + 1, 1, 1}));
+    scene.add(Box({0, 0, 1.5}, {15, 1, 1.8}));  // place 8: the long box
+    return scene;
+}
+
+}  // namespace
+
+TEST_SUITE("ex29") {
+    TEST_CASE("ex29.implemented") {
+        const Scene scene = row_scene();
+        const Grid g = judge_grid(scene);
+        for (const Vec3& v : {Vec3{0.5, 0.5, 5}, Vec3{4.5, 0.5, 5}})
+            if (grid_nearest(g, scene, v, {0, 0, -1})) return;
+        fail_check("ex29.hint.not_implemented", tr("ex29.stub_answer"));
+    }
+
+    TEST_CASE("ex29.straight_down") {
+        // Rays parallel to the z axis (w.x = w.y = 0): the walk steps along z only.
+        const Scene scene = row_scene();
+        const Grid g = judge_grid(scene);
+        for (double x : {0.5, 2.5, 3.5, 14.5, 15.5}) expect_hit(scene, g, {x, 0.5, 5}, {0, 0, -1}, "ex29.row_scene");
+    }
+
+    TEST_CASE("ex29.along_the_row") {
+        // Along x under the long box: the first unit box, then through the gaps.
+        const Scene scene = row_scene();
+        const Grid g = judge_grid(scene);
+        expect_hit(scene, g, {-5, 0.5, 0.5}, {1, 0, 0}, "ex29.row_scene");
+        expect_hit(scene, g, {20, 0.5, 0.5}, {-1, 0, 0}, "ex29.row_scene");
+        expect_hit(scene, g, {-5, 0.5, 1.2}, {1, 0, 0}, "ex29.row_scene");    // between the row and the long box: nothing
+        expect_hit(scene, g, {1.5, 0.5, 0.5}, {1, 0, 0}, "ex29.row_scene");   // from a gap inside the grid
+    }
+
+    TEST_CASE("ex29.hit_in_a_later_cell") {
+        // Slanting down under the long box: the long box is asked in the first
+        // cell already, but the ray meets it only far on; a unit box in a
+        // cell between comes first.
+        const Scene scene = row_scene();
+        const Grid g = judge_grid(scene);
+        expect_hit(scene, g, {-1, 0.5, 1.4}, normalize(Vec3{1, 0, -0.05}), "ex29.row_scene");
+        expect_hit(scene, g, {15.5, 0.5, 2.5}, normalize(Vec3{-1, 0, -0.12}), "ex29.row_scene");
+        expect_hit(scene, g, {0.5, 0.5, 1.6}, normalize(Vec3{1, 0, -0.04}), "ex29.row_scene");  // from inside the long box
+    }
+
+    TEST_CASE("ex29.planes") {
+        // A floor without bounds: in no cell, asked for every ray; nearer than the grid or beyond it.
+        Scene scene = row_scene();
+        scene.add(Plane({0, 0, 1}, 0.5));  // z = -0.5, below the row
+        scene.add(Plane({0, 0, -1}, 3));   // z = 3, above it, facing down
+        const Grid g = judge_grid(scene);
+        expect_hit(scene, g, {2.5, 0.5, 5}, {0, 0, -1}, "ex29.planes_scene");       // the ceiling plane first
+        expect_hit(scene, g, {2.5, 0.5, 1.2}, {0, 0, -1}, "ex29.planes_scene");     // through a gap onto the floor
+        expect_hit(scene, g, {30, 0.5, 0.8}, normalize(Vec3{1, 0, -0.1}), "ex29.planes_scene");  // beside the grid
+    }
+
+    TEST_CASE("ex29.ties") {
+        // Two boxes in the same place (objects 1 and 3): the plain search
+        // keeps the one listed first.
+        Scene scene = empty_scene();
+        scene.add(Box({5, 5, 5}, {6, 6, 6}));
+        scene.add(Box({0, 0, 0}, {1, 1, 1}));
+        scene.add(Box({3, 0, 0}, {4, 1, 1}));
+        scene.add(Box({0, 0, 0}, {1, 1, 1}));
+        const Grid g = judge_grid(scene);
+        expect_hit(scene, g, {0.5, 0.5, 4}, {0, 0, -1}, "ex29.tie_scene");
+        expect_hit(scene, g, {-3, 0.3, 0.7}, {1, 0, 0}, "ex29.tie_scene");
+    }
+
+    TEST_CASE("ex29.random_rays") {
+        // Random spheres and boxes on a floor, random rays from outside and inside the grid.
+        Random rng("ex29.random_rays");
+        for (int n = 0; n < 4; ++n) {
+            Scene scene = empty_scene();
+            scene.add(Plane({0, 0, 1}, 30));
+            for (int k = 0; k < 40; ++k) {
+                const Vec3 centre = rng.in_cube(15.0);
+                const double size = rng.log_uniform(0.2, 4.0);
+                if (k % 2 == 0) scene.add(Sphere(centre, size));
+                else scene.add(Box(centre, centre + Vec3{size * rng.uniform(0.2, 1), size * rng.uniform(0.2, 1), size}));
+            }
+            const Grid g = judge_grid(scene);
+            const int count = 50;
+            for (int k = 0; k < count; ++k) {
+                const Vec3 v = k % 3 == 0 ? rng.in_cube(15.0) : 40.0 * rng.unit_vector();
+                Vec3 w = rng.in_cube(15.0) - v;
+                if (k % 7 == 0) w.y = 0.0;  // parallel to a wall of the cells
+                if (k % 11 == 0) w.x = w.z = 0.0;
+                if (!(norm(w) > 0.0)) continue;
+                expect_hit(scene, g, v, w, "ex29.random_scene", random_case(n * count + k, 4 * count));
+            }
+        }
+    }
+
+    TEST_CASE("ex29.work_saved") {
+        // example5's chessboard (its hundred boxes) seen by example5's camera,
+        // 40 x 30 rays: the plain search asks 100 objects for each; the grid
+        // must ask at most a tenth of that. (Every 20th ray's answer is
+        // compared with the plain search's too: each of those asks all 100.)
+        Scene scene(Camera({-7.5, -4.3, 3.0}, {0.0, 0.0, 1.0}, 0.25 * pi, 40, 30));
+        for (int i = 0; i < 10; ++i)
+            for (int j = 0; j < 10; ++j) scene.add(Box({5.0 - i, 5.0 - j, -1.0}, {6.0 - i, 6.0 - j, 0.0}));
+        const Grid g = judge_grid(scene);
+        std::uint64_t calls = 0;
+        int rays = 0;
+        for (int i = 0; i < scene.camera.pixels_y(); ++i)
+            for (int j = 0; j < scene.camera.pixels_x(); ++j) {
+                const Ray ray = scene.camera.ray(i, j);
+                if (rays % 20 == 0) expect_hit(scene, g, ray.v, ray.w, "ex29.chessboard");
+                else grid_nearest(g, scene, ray.v, ray.w);
+                calls += last_grid_intersect_calls();
+                ++rays;
+            }
+        const double per_ray = double(calls) / rays, plain = double(scene.objects.size());
+        if (per_ray * 10.0 <= plain) return;
+        fail_check("ex29.hint.work", tr("ex29.work", {{"mine", show_number(std::round(per_ray * 10) / 10)},
+                                                      {"plain", show_number(plain)}, {"allowed", show_number(plain / 10)}}));
+    }
+}
+
+}  // namespace rt::grader
