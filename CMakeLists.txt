@@ -222,7 +222,8 @@ if(RT_EXERCISE_TESTS)
                             "8 Box::get_normal" "9 reflected_direction" "10 reflection_shader"
                             "12 Cylinder::intersect" "13 Cylinder::get_normal" "15 Cone::intersect" "16 Cone::get_normal"
                             "18 Transformed::intersect" "19 Transformed::get_normal"
-                            "22 refracted_direction" "23 reflectance" "24 refraction_shader")
+                            "22 refracted_direction" "23 reflectance" "24 refraction_shader"
+                            "27 cell_of" "28 fill_grid" "29 grid_nearest")
     separate_arguments(parts UNIX_COMMAND "${exercise}")
     list(GET parts 0 number)
     list(GET parts 1 function)

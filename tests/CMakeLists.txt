@@ -68,7 +68,7 @@ rt_cli_test("zero threads" 2 "--threads expects a whole number from 1" ARGS main
 # The student build: the pristine stubs compile, and every scene renders
 # (black or flat, but without a crash and without NaN).
 foreach(scene example1 example2 example2_ambient example3 example4 example5 main cylinder_cone affine my_first_scene
-              meine_erste_szene random glass_sphere glass_box air_bubble)
+              meine_erste_szene random glass_sphere glass_box air_bubble grid_chessboard grid_random)
   rt_cli_test("student build renders ${scene}" 0 "wrote student-${scene}.png" PROGRAM render
               CREATES student-${scene}.png ARGS ${scene} -o student-${scene}.png)
   set_tests_properties("cli: student build renders ${scene}" PROPERTIES LABELS student)

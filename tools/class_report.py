@@ -15,11 +15,12 @@ import re
 from pathlib import Path
 
 SCENES = ("example1", "example2", "example3", "example4", "example5", "main", "cylinder_cone", "affine",
-          "glass_sphere", "glass_box", "air_bubble")
+          "glass_sphere", "glass_box", "air_bubble", "grid_chessboard", "grid_random")
 TITLES = {2: "Sphere::intersect", 4: "Sphere::get_normal", 5: "diffuse_shader", 7: "Plane::intersect",
           8: "Box::get_normal", 9: "reflected_direction", 10: "reflection_shader", 12: "Cylinder::intersect",
           13: "Cylinder::get_normal", 15: "Cone::intersect", 16: "Cone::get_normal", 18: "Transformed::intersect",
-          19: "Transformed::get_normal", 22: "refracted_direction", 23: "reflectance", 24: "refraction_shader"}
+          19: "Transformed::get_normal", 22: "refracted_direction", 23: "reflectance", 24: "refraction_shader",
+          27: "cell_of", 28: "fill_grid", 29: "grid_nearest"}
 
 STYLE = """
 body { font-family: system-ui, sans-serif; font-size: 20px; margin: 1.5em; color: #222; background: #fff; }

@@ -888,6 +888,149 @@ def refraction():
     return f
 
 
+def grid():
+    """Sheet 13's walk through a grid (the 3D-DDA of exercises 29 and 30) in 2D:
+    6 x 4 cells of side 1 from (0, 0), the ray v + t w with v = (-1, 0.25),
+    w = (1, 0.5). The ray enters at t = 1; it crosses the walls x = 1, 2, ...
+    at t = 2, 3, ... (Delta t_x = 1) and the walls y = 1, 2, 3 at t = 1.5, 3.5,
+    5.5 (Delta t_y = 2). The long box A is asked in the walk's second cell,
+    but the ray meets it only at t = 3.1, beyond that cell; the small box B of
+    the third cell is met at t = 2.3, inside the third cell, and ends the walk.
+    C is never asked. Below, the same on the t axis."""
+    f = Figure(760, 540, 80.0, (130, 330), "The walk of a ray through a grid: the cells in the order the ray "
+                                           "passes them, the wall crossings t_next, their spacing Delta t, and "
+                                           "the stop at the first hit that lies inside the current cell")
+    nx, ny, size = 6, 4, 1.0
+    v, w = (-1.0, 0.25), (1.0, 0.5)
+    A = ((0.2, 1.8), (5.8, 1.95))  # the long thin box
+    B = ((1.3, 1.2), (1.8, 1.7))   # the small box
+    C, radius = (5.4, 3.4), 0.3    # a ball the walk never reaches
+    at = lambda t: add(v, mul(t, w))
+
+    def slab(box):
+        """Where the ray enters the box (sheet 6's slab test in 2D), or None."""
+        t_min, t_max = -math.inf, math.inf
+        for i in range(2):
+            t0, t1 = sorted(((box[0][i] - v[i]) / w[i], (box[1][i] - v[i]) / w[i]))
+            t_min, t_max = max(t_min, t0), min(t_max, t1)
+        return t_min if 0 < t_min <= t_max else None
+
+    def ball(m, r):
+        d = sub(v, m)
+        qa, qb, qc = dot(w, w), 2 * dot(d, w), dot(d, d) - r * r
+        return (-qb - math.sqrt(qb * qb - 4 * qa * qc)) / (2 * qa)
+
+    t_a, t_b, t_c = slab(A), slab(B), ball(C, radius)
+
+    def cells_of(box):
+        lo = [max(0, min(n - 1, math.floor(box[0][i] / size))) for i, n in enumerate((nx, ny))]
+        hi = [max(0, min(n - 1, math.floor(box[1][i] / size))) for i, n in enumerate((nx, ny))]
+        return {(i, j) for i in range(lo[0], hi[0] + 1) for j in range(lo[1], hi[1] + 1)}
+
+    objects = {"A": (cells_of(A), t_a), "B": (cells_of(B), t_b),
+               "C": (cells_of(((C[0] - radius, C[1] - radius), (C[0] + radius, C[1] + radius))), t_c)}
+    # The walk of exercise 29, in 2D: the cells in order, each with the t where the ray leaves it.
+    t_in = max(min((0 - v[i]) / w[i], (n * size - v[i]) / w[i]) for i, n in enumerate((nx, ny)))
+    t_out = min(max((0 - v[i]) / w[i], (n * size - v[i]) / w[i]) for i, n in enumerate((nx, ny)))
+    p = at(t_in)
+    cell = [max(0, min(n - 1, math.floor(p[i] / size))) for i, n in enumerate((nx, ny))]
+    t_next = [((cell[i] + 1) * size - v[i]) / w[i] for i in range(2)]
+    t_delta = [size / abs(w[i]) for i in range(2)]
+    first_next = list(t_next)
+    path, crossings = [], {0: [], 1: []}
+    best, best_name, stopped = math.inf, None, None
+    while True:
+        a = 0 if t_next[0] <= t_next[1] else 1
+        leave = min(t_next[a], t_out)
+        path.append((tuple(cell), leave))
+        if stopped is None:
+            for name, (cells, t) in objects.items():
+                if tuple(cell) in cells and t is not None and t < best:
+                    best, best_name = t, name
+            if best <= leave:
+                stopped = len(path)
+        if not t_next[a] < t_out:
+            break
+        crossings[a].append(t_next[a])
+        cell[a] += 1
+        t_next[a] += t_delta[a]
+    assert (best_name, stopped) == ("B", 3) and abs(t_b - 2.3) < 1e-12 and abs(t_a - 3.1) < 1e-12
+    assert (0, 1) in objects["A"][0] and path[1][0] == (0, 1) and t_a > path[1][1] and t_a > path[2][1]
+    assert first_next == [2.0, 1.5] and t_delta == [1.0, 2.0] and t_c > t_a
+
+    # the cells: those the walk asks shaded, those the ray would pass later light
+    WALKED, LATER = "#ffe8a3", "#f1f3f5"
+    for k, ((i, j), _) in enumerate(path):
+        f.rect((i * size, j * size), ((i + 1) * size, (j + 1) * size), "none", fill=WALKED if k < stopped else LATER,
+               width=0)
+        f.text(((i + 0.07) * size, (j + 0.07) * size), str(k + 1), colour=INK if k < stopped else MUTED,
+               size=13, sans=True)
+    for i in range(nx + 1):
+        f.line((i * size, 0), (i * size, ny * size), MUTED, 1)
+    for j in range(ny + 1):
+        f.line((0, j * size), (nx * size, j * size), MUTED, 1)
+    f.rect((0, 0), (nx * size, ny * size), INK, width=1.6)
+    # the objects
+    f.rect(*A, INK, fill=FILL, width=1.4)
+    f.text((A[1][0], A[0][1]), "A", dx=-16, dy=-8, size=16, sans=True)
+    f.rect(*B, INK, fill=FILL_RED, width=1.4)
+    f.text(B[1], "B", dx=-13, dy=16, size=16, sans=True)
+    f.circle(C, radius, INK, fill=FILL, width=1.4)
+    f.text(C, "C", anchor="middle", dy=6, size=16, sans=True)
+    # the ray: solid up to its hit, then dashed where it would go on
+    f.line(v, at(t_b), RAY, 2)
+    f.line(at(t_b), at(t_out + 0.35), RAY, 1.3, dash="6 4")
+    f.arrow(v, at(0.7), RAY, 2.6)
+    f.dot(v)
+    f.text(v, "^v", dx=-8, dy=26)
+    f.text(at(0.7), "^w", colour=RAY, dx=-14, dy=-12)
+    for t in crossings[0]:
+        f.dot(at(t), NORMAL, 3.2)
+    for t in crossings[1]:
+        f.dot(at(t), LIGHT, 3.2)
+    f.dot(at(t_in), INK, 3.2)
+    f.text(at(first_next[0]), "t_{next,x}", colour=NORMAL, anchor="end", dx=-6, dy=-10, size=15)
+    f.text(at(first_next[1]), "t_{next,y}", colour=LIGHT, dx=8, dy=18, size=15)
+    f.dot(at(t_b), "#e03131", 4.5)
+    f.circle(at(t_a), 0.07, "#e03131", width=1.6)  # met beyond the cell in which A was asked
+
+    # the t axis below: the wall crossings, their spacing, the cells' t intervals and the hits
+    y_axis = -1.25
+    tx = lambda t: (v[0] + t * w[0], y_axis)  # w.x = 1: the axis lines up with the drawing
+    f.line(tx(0.0), tx(7.7), INK, 1.2, arrow=True)
+    f.text(tx(7.7), "t", dx=-4, dy=22, size=16)
+    f.line(add(tx(0.0), (0, 0.08)), add(tx(0.0), (0, -0.08)), INK, 1.2)
+    f.text(tx(0.0), "0", anchor="middle", dy=24, size=14)
+    for k, ((_, _), leave) in enumerate(path[:stopped]):
+        start = t_in if k == 0 else path[k - 1][1]
+        f.line(add(tx(start), (0.02, 0)), add(tx(leave), (-0.02, 0)), "#e8b100", 7)
+        f.text(tx(0.5 * (start + leave)), str(k + 1), anchor="middle", dy=-9, size=12, sans=True)
+    for t in [t_in] + crossings[0]:
+        f.line(tx(t), add(tx(t), (0, -0.14)), NORMAL if t != t_in else INK, 1.6)
+        f.text(tx(t), f"{t:g}", colour=NORMAL if t != t_in else INK, anchor="middle", dy=28, size=14)
+    for t in crossings[1]:
+        f.line(tx(t), add(tx(t), (0, 0.14)), LIGHT, 1.6)
+        f.text(tx(t), f"{t:g}", colour=LIGHT, anchor="middle", dy=-18, size=14)
+    f.text(tx(t_in), "t_{in}", anchor="middle", dy=48, size=14)
+    # Delta t_x below, between two x crossings; Delta t_y above, between two y crossings
+    y_dx = y_axis - 0.78
+    f.line((tx(4.0)[0], y_dx), (tx(5.0)[0], y_dx), NORMAL, 1.1, arrow=True)
+    f.line((tx(5.0)[0], y_dx), (tx(4.0)[0], y_dx), NORMAL, 1.1, arrow=True)
+    f.text((tx(4.5)[0], y_dx), "Δt_x = 1", colour=NORMAL, anchor="middle", dy=20, size=15)
+    y_dy = y_axis + 0.62
+    f.line((tx(3.5)[0], y_dy), (tx(5.5)[0], y_dy), LIGHT, 1.1, arrow=True)
+    f.line((tx(5.5)[0], y_dy), (tx(3.5)[0], y_dy), LIGHT, 1.1, arrow=True)
+    f.text((tx(4.5)[0], y_dy), "Δt_y = 2", colour=LIGHT, anchor="middle", dy=-6, size=15)
+    for name, t, colour, filled in (("B", t_b, "#e03131", True), ("A", t_a, "#e03131", False),
+                                    ("C", t_c, MUTED, False)):
+        if filled:
+            f.dot(tx(t), colour, 4.5)
+        else:
+            f.circle(tx(t), 0.07, colour, width=1.6)
+        f.text(tx(t), name, colour=colour, anchor="middle", dy=-30 if name != "C" else -14, size=14, sans=True)
+    return f
+
+
 FIGURES = {
     "raytracing-en.svg": lambda: raytracing("en"),
     "raytracing-de.svg": lambda: raytracing("de"),
@@ -901,6 +1044,7 @@ FIGURES = {
     "cylinder.svg": cylinder,
     "affine.svg": affine,
     "refraction.svg": refraction,
+    "grid.svg": grid,
 }
 
 

@@ -1,5 +1,8 @@
 #include "grader/checks/check_support.h"
 
+#include "grader/worker/link.h"
+#include "grader/worker/wire.h"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -151,5 +154,19 @@ std::uint64_t grid_intersect_calls = 0;
 
 std::uint64_t last_grid_intersect_calls() { return grid_intersect_calls; }
 void set_last_grid_intersect_calls(std::uint64_t calls) { grid_intersect_calls = calls; }
+
+std::vector<double> all_intersections(const Scene& scene, const Vec3& v, const Vec3& w) {
+    wire::Writer out;
+    out.scene(scene);
+    out.vec(v), out.vec(w);
+    const std::string value = WorkerLink::get().call(wire::Function::intersect_all, out.bytes(),
+                                                     sizeof(std::uint32_t) + scene.objects.size() * sizeof(double));
+    wire::Reader in(value);
+    if (in.u32() != scene.objects.size()) throw wire::WireError("intersect_all: not one t per object");
+    std::vector<double> t(scene.objects.size());
+    for (double& x : t) x = in.f64();
+    in.expect_end();
+    return t;
+}
 
 }  // namespace rt::grader

@@ -7,8 +7,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/mat3.h"
+#include "core/scene.h"
 #include "core/vec3.h"
 #include "grader/messages/messages.h"
 
@@ -70,6 +72,11 @@ bool float_precision(double got, double expected, double tolerance = 1e-9);
 bool float_precision(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
 
 // ---- the work of a search (sheet 13) -----------------------------------------------
+// SceneObject::intersect(v, w) of every object of the scene, in list order,
+// asked of the worker in one call (the same answers as one call per object;
+// grader/worker/proxy.cpp).
+std::vector<double> all_intersections(const Scene& scene, const Vec3& v, const Vec3& w);
+
 // How many intersect calls the worker's grid_nearest made during the last
 // call of it, as the core counted them there (set by the judge's stand-in,
 // grader/worker/proxy.cpp).

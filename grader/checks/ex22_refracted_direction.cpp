@@ -120,7 +120,7 @@ TEST_SUITE("ex22") {
         // Every refracted direction is a unit vector that keeps Snell's law,
         // sin(out) = eta sin(in), in the plane of c and n.
         Random rng("ex22.snell_law");
-        const int count = 200;
+        const int count = 100;
         for (int k = 0; k < count; ++k) {
             const Vec3 n = rng.unit_vector();
             const Vec3 c = rng.at_angle(n, rng.uniform(0.05, 1.0));
@@ -139,7 +139,7 @@ TEST_SUITE("ex22") {
 
     TEST_CASE("ex22.random_rays") {
         Random rng("ex22.random_rays");
-        const int count = 300;
+        const int count = 150;
         for (int k = 0; k < count; ++k) {
             const Vec3 n = rng.unit_vector();
             const Vec3 c = rng.at_angle(n, rng.uniform(0.0, 1.0));

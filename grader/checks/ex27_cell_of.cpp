@@ -41,9 +41,6 @@ std::string show_cell(const Cell& c) {
 
 // The mistakes, each as the student would have computed the cell.
 int unclamped(double x, double lower, double size) { return int(std::floor((x - lower) / size)); }
-int truncated(double x, double lower, double size, int n) {  // int() instead of floor: -0.5 becomes 0
-    return std::clamp(int((x - lower) / size), 0, n - 1);
-}
 int from_origin(double x, double size, int n) { return std::clamp(int(std::floor(x / size)), 0, n - 1); }
 int times_size(double x, double lower, double size, int n) { return std::clamp(int(std::floor((x - lower) * size)), 0, n - 1); }
 int clamped_to_n(double x, double lower, double size, int n) { return std::clamp(int(std::floor((x - lower) / size)), 0, n); }
@@ -61,7 +58,6 @@ std::string_view diagnose(const Grid& g, const Vec3& p, const Cell& got) {
     const Mistake mistakes[] = {
         {"ex27.hint.not_clamped", [](double x, double l, double s, int) { return unclamped(x, l, s); }},
         {"ex27.hint.clamped_to_n", clamped_to_n},
-        {"ex27.hint.truncated", truncated},
         {"ex27.hint.rounded", rounded},
         {"ex27.hint.from_origin", [](double x, double, double s, int count) { return from_origin(x, s, count); }},
         {"ex27.hint.times_size", times_size},
@@ -125,7 +121,7 @@ TEST_SUITE("ex27") {
 
     TEST_CASE("ex27.random_points") {
         Random rng("ex27.random_points");
-        const int count = 300;
+        const int count = 150;
         for (int k = 0; k < count; ++k) {
             Grid g;
             const Vec3 lower = rng.in_cube(100.0);

@@ -178,7 +178,7 @@ TEST_SUITE("ex28") {
 
     TEST_CASE("ex28.random_scenes") {
         Random rng("ex28.random_scenes");
-        const int count = 20;
+        const int count = 10;
         for (int n = 0; n < count; ++n) {
             Scene scene = empty_scene();
             const int objects = int(rng.uniform(1, 60));

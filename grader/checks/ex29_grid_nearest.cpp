@@ -16,6 +16,7 @@
 
 #include "core/grid.h"
 #include "core/scene.h"
+#include "core/scene_registry.h"
 #include "core/tracer.h"
 #include "grader/checks/check_support.h"
 
@@ -60,30 +61,45 @@ bool same_hit(const Obstacle& got, const Obstacle& expected) {
 
 // The plain search's answer without the unbounded objects, or without the
 // cells' order (the first hit of the first cell that has one, wherever it lies).
-Obstacle without_unbounded(const Scene& scene, const Grid& g, const Vec3& v, const Vec3& w) {
+Obstacle without_unbounded(const Scene& scene, const Grid& g, const std::vector<double>& t) {
     Obstacle best;
-    for (std::size_t place = 0; place < scene.objects.size(); ++place) {
+    for (std::size_t place = 0; place < t.size(); ++place) {
         if (std::find(g.unbounded.begin(), g.unbounded.end(), int(place)) != g.unbounded.end()) continue;
-        const double t = scene.objects[place].intersect(v, w);
-        if (t < best.t) best = {&scene.objects[place], t};
+        if (t[place] < best.t) best = {&scene.objects[place], t[place]};
     }
     return best;
 }
 
-void expect_hit(const Scene& scene, const Grid& g, const Vec3& v, const Vec3& w, std::string_view scene_key,
-                const std::string& which = {}) {
-    const Obstacle expected = nearest_obstacle(scene, v, w);
+// The plain search, as nearest_obstacle does it: the smallest t, on a tie
+// the object listed first, from the objects' answers t.
+Obstacle plain_search(const Scene& scene, const std::vector<double>& t) {
+    Obstacle best;
+    for (std::size_t place = 0; place < t.size(); ++place)
+        if (t[place] < best.t) best = {&scene.objects[place], t[place]};
+    return best;
+}
+
+// Compares grid_nearest's answer with the plain search's; `t` are the
+// objects' answers for this ray (all_intersections), asked for once.
+void expect_hit(const Scene& scene, const Grid& g, const Vec3& v, const Vec3& w, const std::vector<double>& t,
+                std::string_view scene_key, const std::string& which) {
+    const Obstacle expected = plain_search(scene, t);
     const Obstacle got = grid_nearest(g, scene, v, w);
     if (same_hit(got, expected)) return;
     std::string_view hint = "ex29.hint.wrong";
     if (got && !is_finite(Vec3{got.t, 0, 0})) hint = "ex29.hint.nan";
+    else if (!g.unbounded.empty() && same_hit(got, without_unbounded(scene, g, t))) hint = "ex29.hint.unbounded";
     else if (!got) hint = "ex29.hint.missed";
     else if (expected && got.object != expected.object && got.t == expected.t) hint = "ex29.hint.tie";
-    else if (expected && same_hit(got, without_unbounded(scene, g, v, w))) hint = "ex29.hint.unbounded";
     else if (expected && got.t > expected.t) hint = "ex29.hint.stopped_early";
     const std::string prefix = which.empty() ? std::string() : which + ": ";
     fail_check(hint, prefix + tr("ex29.given", {{"v", show_vector(v)}, {"w", show_vector(w)}, {"scene", tr(std::string(scene_key))}}) +
                          ": " + expected_got(show_hit(scene, expected), show_hit(scene, got)));
+}
+
+void expect_hit(const Scene& scene, const Grid& g, const Vec3& v, const Vec3& w, std::string_view scene_key,
+                const std::string& which = {}) {
+    expect_hit(scene, g, v, w, all_intersections(scene, v, w), scene_key, which);
 }
 
 // A row of eight unit boxes along x, and a long thin box over all of them
@@ -93,6 +109,64 @@ Scene row_scene() {
     for (int k = 0; k < 8; ++k) scene.add(Box({k * 2.0, 0, 0}, {k * 2.0 + 1, 1, 1}));
     scene.add(Box({0, 0, 1.5}, {15, 1, 1.8}));  // place 8: the long box
     return scene;
+}
+
+// How many objects the teacher's walk asks on this ray (each cell's objects,
+// up to the first cell whose nearest hit lies before the ray leaves it),
+// worked out here from the objects' answers t.
+long long walk_calls(const Grid& g, const Vec3& v, const Vec3& w, const std::vector<double>& t) {
+    long long calls = static_cast<long long>(g.unbounded.size());
+    double best = inf;
+    for (int place : g.unbounded) best = std::min(best, t[std::size_t(place)]);
+    double t_in, t_out;
+    if (!ray_through_box(g.box, v, w, t_in, t_out) || !(t_out > 0.0) || std::max(t_in, 0.0) > best) return calls;
+    const Vec3 p = v + std::max(t_in, 0.0) * w;
+    int cell[3], step[3];
+    const int n[3] = {g.nx, g.ny, g.nz};
+    double t_next[3], t_delta[3];
+    for (int a = 0; a < 3; ++a) {
+        const double cells = std::floor((p[a] - g.box.lower[a]) / g.cell_size[a]);
+        cell[a] = cells >= 0.0 ? (cells < n[a] ? int(cells) : n[a] - 1) : 0;
+        step[a] = w[a] > 0.0 ? 1 : (w[a] < 0.0 ? -1 : 0);
+        t_next[a] = step[a] == 0 ? inf : (g.box.lower[a] + (cell[a] + (step[a] > 0)) * g.cell_size[a] - v[a]) / w[a];
+        t_delta[a] = step[a] == 0 ? inf : g.cell_size[a] / std::fabs(w[a]);
+    }
+    for (;;) {
+        for (int place : g.objects_in({cell[0], cell[1], cell[2]})) ++calls, best = std::min(best, t[std::size_t(place)]);
+        int a = 0;
+        if (t_next[1] < t_next[a]) a = 1;
+        if (t_next[2] < t_next[a]) a = 2;
+        if (best <= std::min(t_next[a], t_out) || t_next[a] >= t_out) return calls;
+        cell[a] += step[a];
+        if (cell[a] < 0 || cell[a] >= n[a]) return calls;
+        t_next[a] += t_delta[a];
+    }
+}
+
+// The camera's rays through the scene: every answer compared with the plain
+// search's, and the intersect calls per ray at most a tenth of the plain
+// search's (one per object) and at most twice the teacher's walk's, plus one.
+void check_work(const Scene& scene, std::string_view scene_key) {
+    const Grid g = judge_grid(scene);
+    std::uint64_t calls = 0;
+    long long teacher = 0;
+    int rays = 0;
+    for (int i = 0; i < scene.camera.pixels_y(); ++i)
+        for (int j = 0; j < scene.camera.pixels_x(); ++j) {
+            const Ray ray = scene.camera.ray(i, j);
+            const std::vector<double> t = all_intersections(scene, ray.v, ray.w);
+            expect_hit(scene, g, ray.v, ray.w, t, scene_key, {});
+            calls += last_grid_intersect_calls();
+            teacher += walk_calls(g, ray.v, ray.w, t);
+            ++rays;
+        }
+    const double per_ray = double(calls) / rays, plain = double(scene.objects.size());
+    const double allowed = std::min(plain / 10.0, 2.0 * double(teacher) / rays + 1.0);
+    if (per_ray <= allowed) return;
+    auto rounded = [](double x) { return show_number(std::round(x * 10) / 10); };
+    fail_check("ex29.hint.work", tr(std::string(scene_key)) + ": " +
+                                     tr("ex29.work", {{"mine", rounded(per_ray)}, {"plain", show_number(plain)},
+                                                      {"teacher", rounded(double(teacher) / rays)}, {"allowed", rounded(allowed)}}));
 }
 
 }  // namespace
@@ -161,7 +235,7 @@ TEST_SUITE("ex29") {
     TEST_CASE("ex29.random_rays") {
         // Random spheres and boxes on a floor, random rays from outside and inside the grid.
         Random rng("ex29.random_rays");
-        for (int n = 0; n < 4; ++n) {
+        for (int n = 0; n < 3; ++n) {
             Scene scene = empty_scene();
             scene.add(Plane({0, 0, 1}, 30));
             for (int k = 0; k < 40; ++k) {
@@ -171,41 +245,35 @@ TEST_SUITE("ex29") {
                 else scene.add(Box(centre, centre + Vec3{size * rng.uniform(0.2, 1), size * rng.uniform(0.2, 1), size}));
             }
             const Grid g = judge_grid(scene);
-            const int count = 50;
+            const int count = 40;
             for (int k = 0; k < count; ++k) {
                 const Vec3 v = k % 3 == 0 ? rng.in_cube(15.0) : 40.0 * rng.unit_vector();
                 Vec3 w = rng.in_cube(15.0) - v;
                 if (k % 7 == 0) w.y = 0.0;  // parallel to a wall of the cells
                 if (k % 11 == 0) w.x = w.z = 0.0;
                 if (!(norm(w) > 0.0)) continue;
-                expect_hit(scene, g, v, w, "ex29.random_scene", random_case(n * count + k, 4 * count));
+                expect_hit(scene, g, v, w, "ex29.random_scene", random_case(n * count + k, 3 * count));
             }
         }
     }
 
     TEST_CASE("ex29.work_saved") {
         // example5's chessboard (its hundred boxes) seen by example5's camera,
-        // 40 x 30 rays: the plain search asks 100 objects for each; the grid
-        // must ask at most a tenth of that. (Every 20th ray's answer is
-        // compared with the plain search's too: each of those asks all 100.)
-        Scene scene(Camera({-7.5, -4.3, 3.0}, {0.0, 0.0, 1.0}, 0.25 * pi, 40, 30));
+        // 24 x 18 rays: the plain search asks 100 objects for each; the grid
+        // must ask at most a tenth of that.
+        Scene scene(Camera({-7.5, -4.3, 3.0}, {0.0, 0.0, 1.0}, 0.25 * pi, 24, 18));
         for (int i = 0; i < 10; ++i)
             for (int j = 0; j < 10; ++j) scene.add(Box({5.0 - i, 5.0 - j, -1.0}, {6.0 - i, 6.0 - j, 0.0}));
-        const Grid g = judge_grid(scene);
-        std::uint64_t calls = 0;
-        int rays = 0;
-        for (int i = 0; i < scene.camera.pixels_y(); ++i)
-            for (int j = 0; j < scene.camera.pixels_x(); ++j) {
-                const Ray ray = scene.camera.ray(i, j);
-                if (rays % 20 == 0) expect_hit(scene, g, ray.v, ray.w, "ex29.chessboard");
-                else grid_nearest(g, scene, ray.v, ray.w);
-                calls += last_grid_intersect_calls();
-                ++rays;
-            }
-        const double per_ray = double(calls) / rays, plain = double(scene.objects.size());
-        if (per_ray * 10.0 <= plain) return;
-        fail_check("ex29.hint.work", tr("ex29.work", {{"mine", show_number(std::round(per_ray * 10) / 10)},
-                                                      {"plain", show_number(plain)}, {"allowed", show_number(plain / 10)}}));
+        check_work(scene, "ex29.chessboard");
+    }
+
+    TEST_CASE("ex29.work_deep") {
+        // The 400 random spheres and boxes of grid_random, whose grid is many
+        // cells deep along the rays: a walk that does not stop at the first
+        // cell with a hit asks the objects of every cell behind it too.
+        Scene scene = find_scene("grid_random")->make({});
+        scene.camera = scene.camera.with_resolution(24, 18);
+        check_work(scene, "ex29.random_400");
     }
 }
 

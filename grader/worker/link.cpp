@@ -36,6 +36,7 @@ bool is_stub_answer(wire::Function f, const std::string& value) {
     wire::Reader in(value);
     if (f == wire::Function::cell_of) return value.find_first_not_of('\0') == std::string::npos;
     if (f == wire::Function::grid_nearest) return in.i32() < 0;
+    if (f == wire::Function::intersect_all) return false;  // given code
     if (f == wire::Function::fill_grid) {  // a count of cells, then each cell's count and places
         const std::uint32_t cells = in.u32();
         for (std::uint32_t k = 0; k < cells && !in.at_end(); ++k)

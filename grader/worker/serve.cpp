@@ -121,6 +121,14 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
             out.cells(grid);
             return;
         }
+        case Function::intersect_all: {
+            const Scene scene = in.scene();
+            const Vec3 v = in.vec(), w = in.vec();
+            in.expect_end();
+            out.u32(std::uint32_t(scene.objects.size()));
+            for (const SceneObject& o : scene.objects) out.f64(o.intersect(v, w));
+            return;
+        }
         case Function::grid_nearest: {
             const Grid grid = in.grid();
             const Scene scene = in.scene();

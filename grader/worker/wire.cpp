@@ -44,6 +44,7 @@ std::string_view function_name(Function f) {
         case Function::cell_of: return "cell_of";
         case Function::fill_grid: return "fill_grid";
         case Function::grid_nearest: return "grid_nearest";
+        case Function::intersect_all: return "SceneObject::intersect";
     }
     return "?";
 }

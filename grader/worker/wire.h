@@ -49,8 +49,9 @@ enum class Function : std::uint8_t {
     cell_of,
     fill_grid,
     grid_nearest,
+    intersect_all,  // SceneObject::intersect of every object of a scene for one ray (the checks' plain search in one call)
 };
-inline constexpr int function_count = 22;
+inline constexpr int function_count = 23;
 
 // "Sphere::intersect", ... as the student knows it; "?" for no function.
 std::string_view function_name(Function f);

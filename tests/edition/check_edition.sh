@@ -19,26 +19,26 @@ score() { python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['scor
     cd "$edition"
     # The README's two commands, as a student runs them.
     tools/setup.sh
-    # The second command: the sixteen exercises as tests, all failing on the stubs.
+    # The second command: the nineteen exercises as tests, all failing on the stubs.
     cmake --build --preset student
     if ctest --preset student > "$work/exercises-stubs.txt" 2>&1; then
         echo "edition: the exercise tests pass on the stubs" >&2; exit 1
     fi
-    grep -q "0% tests passed, 16 tests failed out of 16" "$work/exercises-stubs.txt" ||
-        { cat "$work/exercises-stubs.txt"; echo "edition: not the sixteen exercise tests" >&2; exit 1; }
+    grep -q "0% tests passed, 19 tests failed out of 19" "$work/exercises-stubs.txt" ||
+        { cat "$work/exercises-stubs.txt"; echo "edition: not the nineteen exercise tests" >&2; exit 1; }
     # Its own tests (the dev preset, which a student edition has too).
     cmake --preset dev && cmake --build --preset dev && ctest --preset dev
     build/bin/grader --json "$work/stubs.json" > /dev/null || true
     [ "$(score "$work/stubs.json")" = "0.0" ] || { echo "edition: the stubs score $(score "$work/stubs.json"), not 0" >&2; exit 1; }
-    for file in sphere plane box shading cylinder cone transformed glass; do cp "$OLDPWD/reference/$file.cpp" student/; done
+    for file in sphere plane box shading cylinder cone transformed glass grid; do cp "$OLDPWD/reference/$file.cpp" student/; done
     cmake --build build
     ctest --preset student > "$work/exercises-reference.txt" 2>&1 ||
         { cat "$work/exercises-reference.txt"; echo "edition: an exercise test fails on the teacher's files" >&2; exit 1; }
     build/bin/grader --json "$work/reference.json" > /dev/null
     [ "$(score "$work/reference.json")" = "70.0" ] || { echo "edition: the teacher's files score $(score "$work/reference.json"), not 70" >&2; exit 1; }
-    # With sheets 10 to 12 counting (the points file a teacher switches them on with): 160.
+    # With sheets 10 to 13 counting (the points file a teacher switches them on with): 190.
     build/bin/grader --points grader/points-chapter4.json --json "$work/reference-chapter4.json" > /dev/null
-    [ "$(score "$work/reference-chapter4.json")" = "160.0" ] ||
-        { echo "edition: with sheets 10 to 12 the teacher's files score $(score "$work/reference-chapter4.json"), not 160" >&2; exit 1; }
+    [ "$(score "$work/reference-chapter4.json")" = "190.0" ] ||
+        { echo "edition: with sheets 10 to 13 the teacher's files score $(score "$work/reference-chapter4.json"), not 190" >&2; exit 1; }
 )
-echo "edition: ok (stubs 0, the teacher's files 70 of 70, and 160 of 160 with sheets 10 to 12)"
+echo "edition: ok (stubs 0, the teacher's files 70 of 70, and 190 of 190 with sheets 10 to 13)"

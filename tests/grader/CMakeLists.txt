@@ -85,8 +85,8 @@ grader_run("every exercise passes" reference grader-reference 0 all_pass SCORE 7
   REGEX "Sphere::intersect +14/14 +1/1 +passed")
 grader_run("every exercise passes, in German" reference grader-reference 0 all_pass ARGS --lang de
   REGEX "Alle hier geprüften Aufgaben sind bestanden")
-# Sheets 10 to 12 count once the teacher's points file says so: 160 points.
-grader_run("every exercise passes, sheets 10 to 12 counting" reference grader-reference 0 all_pass SCORE 160
+# Sheets 10 to 13 count once the teacher's points file says so: 190 points.
+grader_run("every exercise passes, sheets 10 to 13 counting" reference grader-reference 0 all_pass SCORE 190
   ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "Cylinder::intersect +14/14 +1/1 +passed")
 
 # The pristine stubs, exactly as a student gets them: a committed copy
@@ -106,7 +106,7 @@ rt_add_worker(worker-stubs grader_pristine_stubs)
 set_target_properties(worker-stubs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/grader-fixtures)
 grader_run("every code exercise fails: not implemented yet" stubs worker-stubs 1 stubs SCORE 0 VALIDATE "${validate}"
   REGEX "2 Sphere::intersect +[0-9]+/14 +0/1 +not implemented yet")
-grader_run("every code exercise fails, sheets 10 to 12 counting" stubs worker-stubs 1 stubs SCORE 0
+grader_run("every code exercise fails, sheets 10 to 13 counting" stubs worker-stubs 1 stubs SCORE 0
   ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json REGEX "18 Transformed::intersect +[0-9]+/8 +0/1 +not implemented yet")
 
 # ---- fixtures -----------------------------------------------------------------------------
@@ -247,6 +247,24 @@ grader_fixture(alternative ex23_angles glass.cpp)
 grader_fixture(alternative ex23_indices glass.cpp)
 grader_fixture(alternative ex24_two_sides glass.cpp)
 grader_fixture(alternative glass_plain glass.cpp)
+
+# Sheet 13: a grid of one's own (27, 28, 29). Each file has the other two exercises right.
+grader_fixture(mutant ex27_not_clamped grid.cpp EXERCISE 27 HINT ex27.hint.not_clamped)
+grader_fixture(mutant ex27_rounded grid.cpp EXERCISE 27 HINT ex27.hint.rounded)
+grader_fixture(mutant ex27_from_origin grid.cpp EXERCISE 27 HINT ex27.hint.from_origin)
+grader_fixture(mutant ex27_clamped_to_n grid.cpp EXERCISE 27 HINT ex27.hint.clamped_to_n)
+grader_fixture(mutant ex28_corners grid.cpp EXERCISE 28 HINT ex28.hint.corners)
+grader_fixture(mutant ex28_exclusive_upper grid.cpp EXERCISE 28 HINT ex28.hint.exclusive_upper)
+grader_fixture(mutant ex28_centre grid.cpp EXERCISE 28 HINT ex28.hint.centre)
+grader_fixture(mutant ex28_planes_everywhere grid.cpp EXERCISE 28 HINT ex28.hint.plane)
+grader_fixture(mutant ex29_stopped_early grid.cpp EXERCISE 29 HINT ex29.hint.stopped_early)
+grader_fixture(mutant ex29_no_unbounded grid.cpp EXERCISE 29 HINT ex29.hint.unbounded)
+grader_fixture(mutant ex29_tie_last grid.cpp EXERCISE 29 HINT ex29.hint.tie)
+grader_fixture(mutant ex29_walks_everything grid.cpp EXERCISE 29 HINT ex29.hint.work)
+grader_fixture(alternative ex27_fraction_of_box grid.cpp)
+grader_fixture(alternative ex28_overlap_test grid.cpp)
+grader_fixture(alternative ex29_mailbox grid.cpp)
+grader_fixture(alternative grid_plain grid.cpp)
 
 grader_fixture(fault segfault box.cpp EXERCISE 8 OUTCOME crashed
   REGEX "Box::get_normal .*CRASHED.*SIGSEGV")
@@ -477,12 +495,12 @@ grader_cli("help in German" grader 0 "Aufruf: grader" ARGS --help --lang de)
 grader_cli("version" grader 0 "^grader [0-9]+[.][0-9]+[.][0-9]+ " ARGS --version)
 grader_cli("teacher version" grader-reference 0 "^grader-reference [0-9]+[.][0-9]+" ARGS --version)
 grader_cli("teacher help" grader-reference 0 "--regenerate" ARGS --help)
-grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*16  Cone::get_normal.*19  Transformed::get_normal.*24  refraction_shader.*sheet 12.*Exercises 1, 3, 6, 11, 14, 17, 20, 21, 25 are theory" ARGS --list)
+grader_cli("list" grader 0 "2  Sphere::intersect.*10  reflection_shader.*16  Cone::get_normal.*19  Transformed::get_normal.*24  refraction_shader.*sheet 12.*29  grid_nearest.*sheet 13.*Exercises 1, 3, 6, 11, 14, 17, 20, 21, 25, 26, 30 are theory" ARGS --list)
 grader_cli("one exercise as ex02" grader-reference 0 "exercise +checks.*\n +2 Sphere::intersect +14/14 +1/1 +passed\n\n" ARGS ex02)
 grader_cli("several exercises" grader-reference 0
   "\n +2 Sphere::intersect[^\n]*\n +5 diffuse_shader[^\n]*\n +7 Plane::intersect[^\n]*passed\n\n" ARGS 2 5 7)
 grader_cli("theory exercise" grader 2 "exercise 3 is a theory exercise" ARGS 3)
-grader_cli("unknown exercise" grader 2 "'26' is not an exercise: the code exercises are 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19, 22, 23 and 24" ARGS 26)
+grader_cli("unknown exercise" grader 2 "'31' is not an exercise: the code exercises are 2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19, 22, 23, 24, 27, 28 and 29" ARGS 31)
 grader_cli("a theory exercise of sheet 12" grader 2 "exercise 21 is a theory exercise" ARGS 21)
 grader_cli("unknown option" grader 2 "unknown option '--colour'" ARGS --colour)
 grader_cli("option without value" grader 2 "--json needs a value" ARGS --json)

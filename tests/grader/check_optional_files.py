@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The teacher's tools with the optional files of sheets 10 to 12.
+"""The teacher's tools with the optional files of sheets 10 to 13.
 
 tools/grader-class and tools/gradescope/write_results.py grade a submission
 without cylinder.cpp, cone.cpp or transformed.cpp with the course's stubs,
@@ -38,14 +38,14 @@ def main(repo):
     grader_class = load("grader_class", repo / "tools" / "grader-class")
     write_results = load("write_results", repo / "tools" / "gradescope" / "write_results.py")
     four = ("sphere.cpp", "plane.cpp", "box.cpp", "shading.cpp")
-    optional = ("cylinder.cpp", "cone.cpp", "transformed.cpp", "glass.cpp")
+    optional = ("cylinder.cpp", "cone.cpp", "transformed.cpp", "glass.cpp", "grid.cpp")
 
     counted = grader_class.counted_exercises(repo / "grader" / "points.json")
     expect(f"points.json counts {counted}, not 2-10 with 10 points each",
            counted == {n: 10.0 for n in (2, 4, 5, 7, 8, 9, 10)})
     counted = grader_class.counted_exercises(repo / "grader" / "points-chapter4.json")
-    expect(f"points-chapter4.json counts {counted}, not all sixteen with 10 points each",
-           counted == {n: 10.0 for n in (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19, 22, 23, 24)})
+    expect(f"points-chapter4.json counts {counted}, not all nineteen with 10 points each",
+           counted == {n: 10.0 for n in (2, 4, 5, 7, 8, 9, 10, 12, 13, 15, 16, 18, 19, 22, 23, 24, 27, 28, 29)})
     with tempfile.TemporaryDirectory() as temporary:
         # A teacher's file that names only some exercises: the rest keep the course's defaults.
         partial = Path(temporary) / "points.json"
@@ -65,7 +65,7 @@ def main(repo):
         expect(f"grader-class refuses four files: {reason}", files is not None and reason == "")
         if files is not None:
             by_name = {f.name: f for f in files}
-            expect("grader-class does not grade all eight files", sorted(by_name) == sorted(four + optional))
+            expect("grader-class does not grade all nine files", sorted(by_name) == sorted(four + optional))
             expect("grader-class does not take the student's four files",
                    all(by_name[n].parent == student for n in four))
             expect("grader-class does not take the stubs for the missing files",
@@ -89,7 +89,7 @@ def main(repo):
         expect("write_results does not copy the handed-in files",
                all((course / n).read_text(encoding="utf-8").startswith("// handed in") for n in four + ("cone.cpp",)))
         expect("write_results overwrites a stub that was not handed in",
-               all((course / n).read_text(encoding="utf-8").startswith("// stub") for n in ("cylinder.cpp", "transformed.cpp", "glass.cpp")))
+               all((course / n).read_text(encoding="utf-8").startswith("// stub") for n in ("cylinder.cpp", "transformed.cpp", "glass.cpp", "grid.cpp")))
         expect("write_results does not say which files keep their stubs",
                "cylinder.cpp was not handed in" in printed.getvalue())
         (submission / "plane.cpp").unlink()

@@ -14,9 +14,9 @@ import sys
 from pathlib import Path
 
 REQUIRED = ("sphere.cpp", "plane.cpp", "box.cpp", "shading.cpp")
-# Sheets 10 to 12 (exercises 12-24): a submission without them keeps the
+# Sheets 10 to 13 (exercises 12-29): a submission without them keeps the
 # stubs of STUDENT_DIR, so those exercises score 0 and the rest is graded as usual.
-OPTIONAL = ("cylinder.cpp", "cone.cpp", "transformed.cpp", "glass.cpp")
+OPTIONAL = ("cylinder.cpp", "cone.cpp", "transformed.cpp", "glass.cpp", "grid.cpp")
 FILES = REQUIRED + OPTIONAL
 
 
@@ -39,7 +39,7 @@ def prepare(submission, student, results):
         if name in submitted:
             shutil.copyfile(submitted[name], Path(student) / name)
         else:
-            print(f"{name} was not handed in: its exercises (sheets 10 to 12) are graded with the unchanged stub.")
+            print(f"{name} was not handed in: its exercises (sheets 10 to 13) are graded with the unchanged stub.")
     if extra:
         print("These files were not used (only " + ", ".join(FILES) + " are graded): " + ", ".join(extra))
     return 0

@@ -1,0 +1,28 @@
+// Mutant: the planes put into every cell as well (exercise 28).
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "core/grid.h"
+
+namespace rt {
+
+#include "tests/grader/right_cell_of.inc"
+
+void fill_grid(Grid& grid, const Scene& scene) {
+    for (std::size_t place = 0; place < scene.objects.size(); ++place) {
+        const std::optional<Bounds> box = bounds_of(scene.objects[place]);
+        if (!box) {  // MISTAKE: a plane has no box and goes in no cell
+            for (std::vector<int>& cell : grid.cells) cell.push_back(int(place));
+            continue;
+        }
+        const Cell low = cell_of(grid, box->lower), high = cell_of(grid, box->upper);
+        for (int k = low.k; k <= high.k; ++k)
+            for (int j = low.j; j <= high.j; ++j)
+                for (int i = low.i; i <= high.i; ++i) grid.objects_in({i, j, k}).push_back(int(place));
+    }
+}
+
+#include "tests/grader/right_grid_nearest.inc"
+
+}  // namespace rt
