@@ -3,7 +3,7 @@
 # are deterministic; no allocation per pixel. A test binary of its own,
 # because test_allocations.cpp replaces the global operator new.
 add_executable(rt_perf_tests
-  ../test_main.cpp test_accel.cpp test_skips.cpp test_threads_and_samples.cpp test_allocations.cpp)
+  ../test_main.cpp test_accel.cpp test_grid.cpp test_skips.cpp test_threads_and_samples.cpp test_allocations.cpp)
 target_link_libraries(rt_perf_tests PRIVATE rt_reference rt_graded_scenes rt_core doctest::doctest)
 doctest_discover_tests(rt_perf_tests
   TEST_PREFIX "perf: "
