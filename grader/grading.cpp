@@ -351,7 +351,9 @@ std::set<int> root_causes(int d, const std::map<int, ExerciseResult>& units) {
     const ExerciseResult& r = units.at(d);
     std::set<int> causes;
     for (const CheckResult& c : r.checks) {
-        if (c.outcome == Outcome::passed) continue;
+        // A check not run (the checks before it took too long, for a cause
+        // they were blocked by) says nothing of its own.
+        if (c.outcome == Outcome::passed || c.outcome == Outcome::not_run) continue;
         if (c.outcome != Outcome::blocked) return {d};
         causes.insert(c.blocked_by.begin(), c.blocked_by.end());
     }
@@ -374,9 +376,11 @@ void block_units(ExerciseResult& result, const std::map<int, ExerciseResult>& un
     for (int d : result.exercise->unit_needs)
         if (!units.at(d).unit_checks_passed()) failing.push_back(d);
     if (failing.empty()) return;
-    // A wrong answer, crash or time-out here may well come from the other exercise.
+    // A wrong answer, crash or time-out here may well come from the other
+    // exercise, and so may the checks not run after such time-outs.
     for (CheckResult& c : result.checks)
-        if (c.outcome == Outcome::failed || c.outcome == Outcome::crashed || c.outcome == Outcome::timed_out) {
+        if (c.outcome == Outcome::failed || c.outcome == Outcome::crashed || c.outcome == Outcome::timed_out ||
+            c.outcome == Outcome::not_run) {
             c.outcome = Outcome::blocked, c.blocked_by = failing, c.hint.clear(), c.counted = false;
             c.message = needs_text(failing) + " " + tr("ui.left_out");
         }

@@ -268,10 +268,12 @@ TEST_SUITE("ex29") {
     }
 
     TEST_CASE("ex29.work_deep") {
-        // The 400 random spheres and boxes of grid_random, whose grid is many
-        // cells deep along the rays: a walk that does not stop at the first
-        // cell with a hit asks the objects of every cell behind it too.
+        // The random boxes of grid_random (its spheres left out: their
+        // intersect is exercise 2, and a slow one would be charged here),
+        // whose grid is many cells deep along the rays: a walk that does not
+        // stop at the first cell with a hit asks the objects of every cell behind it too.
         Scene scene = find_scene("grid_random")->make({});
+        std::erase_if(scene.objects, [](const SceneObject& o) { return std::holds_alternative<Sphere>(o.shape()); });
         scene.camera = scene.camera.with_resolution(24, 18);
         check_work(scene, "ex29.random_400");
     }
