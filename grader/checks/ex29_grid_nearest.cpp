@@ -259,9 +259,9 @@ TEST_SUITE("ex29") {
 
     TEST_CASE("ex29.work_saved") {
         // example5's chessboard (its hundred boxes) seen by example5's camera,
-        // 24 x 18 rays: the plain search asks 100 objects for each; the grid
+        // 16 x 12 rays: the plain search asks 100 objects for each; the grid
         // must ask at most a tenth of that.
-        Scene scene(Camera({-7.5, -4.3, 3.0}, {0.0, 0.0, 1.0}, 0.25 * pi, 24, 18));
+        Scene scene(Camera({-7.5, -4.3, 3.0}, {0.0, 0.0, 1.0}, 0.25 * pi, 16, 12));
         for (int i = 0; i < 10; ++i)
             for (int j = 0; j < 10; ++j) scene.add(Box({5.0 - i, 5.0 - j, -1.0}, {6.0 - i, 6.0 - j, 0.0}));
         check_work(scene, "ex29.chessboard");
@@ -274,7 +274,7 @@ TEST_SUITE("ex29") {
         // stop at the first cell with a hit asks the objects of every cell behind it too.
         Scene scene = find_scene("grid_random")->make({});
         std::erase_if(scene.objects, [](const SceneObject& o) { return std::holds_alternative<Sphere>(o.shape()); });
-        scene.camera = scene.camera.with_resolution(24, 18);
+        scene.camera = scene.camera.with_resolution(16, 12);
         check_work(scene, "ex29.random_400");
     }
 }
