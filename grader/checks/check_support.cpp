@@ -155,18 +155,45 @@ std::uint64_t grid_intersect_calls = 0;
 std::uint64_t last_grid_intersect_calls() { return grid_intersect_calls; }
 void set_last_grid_intersect_calls(std::uint64_t calls) { grid_intersect_calls = calls; }
 
-std::vector<double> all_intersections(const Scene& scene, const Vec3& v, const Vec3& w) {
+std::vector<std::vector<double>> all_intersections(const Scene& scene, const std::vector<std::pair<Vec3, Vec3>>& rays) {
     wire::Writer out;
     out.scene(scene);
-    out.vec(v), out.vec(w);
+    out.u32(std::uint32_t(rays.size()));
+    for (const auto& [v, w] : rays) out.vec(v), out.vec(w);
     const std::string value = WorkerLink::get().call(wire::Function::intersect_all, out.bytes(),
-                                                     sizeof(std::uint32_t) + scene.objects.size() * sizeof(double));
+                                                     2 * sizeof(std::uint32_t) + rays.size() * scene.objects.size() * sizeof(double));
     wire::Reader in(value);
-    if (in.u32() != scene.objects.size()) throw wire::WireError("intersect_all: not one t per object");
-    std::vector<double> t(scene.objects.size());
-    for (double& x : t) x = in.f64();
+    if (in.u32() != rays.size() || in.u32() != scene.objects.size()) throw wire::WireError("intersect_all: not one t per object and ray");
+    std::vector<std::vector<double>> t(rays.size(), std::vector<double>(scene.objects.size()));
+    for (std::vector<double>& ray : t)
+        for (double& x : ray) x = in.f64();
     in.expect_end();
     return t;
+}
+
+std::vector<double> all_intersections(const Scene& scene, const Vec3& v, const Vec3& w) {
+    return all_intersections(scene, std::vector<std::pair<Vec3, Vec3>>{{v, w}}).front();
+}
+
+std::vector<GridAnswer> grid_nearest_for_rays(const Grid& grid, const Scene& scene,
+                                              const std::vector<std::pair<Vec3, Vec3>>& rays) {
+    wire::Writer out;
+    out.grid(grid);
+    out.scene(scene);
+    out.u32(std::uint32_t(rays.size()));
+    for (const auto& [v, w] : rays) out.vec(v), out.vec(w);
+    const std::size_t each = sizeof(std::int32_t) + sizeof(double) + sizeof(std::uint64_t);
+    const std::string value = WorkerLink::get().call(wire::Function::grid_nearest_rays, out.bytes(),
+                                                     sizeof(std::uint32_t) + rays.size() * each);
+    wire::Reader in(value);
+    if (in.u32() != rays.size()) throw wire::WireError("grid_nearest: not one answer per ray");
+    std::vector<GridAnswer> answers(rays.size());
+    for (GridAnswer& a : answers) {
+        a.place = in.i32(), a.t = in.f64(), a.calls = in.u64();
+        if (a.place >= 0 && std::size_t(a.place) >= scene.objects.size()) a.place = -1;
+    }
+    in.expect_end();
+    return answers;
 }
 
 }  // namespace rt::grader

@@ -7,8 +7,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "core/grid.h"
 #include "core/mat3.h"
 #include "core/scene.h"
 #include "core/vec3.h"
@@ -76,6 +78,18 @@ bool float_precision(const Vec3& got, const Vec3& expected, double tolerance = 1
 // asked of the worker in one call (the same answers as one call per object;
 // grader/worker/proxy.cpp).
 std::vector<double> all_intersections(const Scene& scene, const Vec3& v, const Vec3& w);
+// The same for many rays (v, w) in one call: one list of t per ray.
+std::vector<std::vector<double>> all_intersections(const Scene& scene, const std::vector<std::pair<Vec3, Vec3>>& rays);
+
+// grid_nearest for many rays (v, w) of one scene in one call: for each ray
+// the object's place (-1: nothing), its t and the intersect calls made.
+struct GridAnswer {
+    int place = -1;
+    double t = inf;
+    std::uint64_t calls = 0;
+};
+std::vector<GridAnswer> grid_nearest_for_rays(const Grid& grid, const Scene& scene,
+                                              const std::vector<std::pair<Vec3, Vec3>>& rays);
 
 // How many intersect calls the worker's grid_nearest made during the last
 // call of it, as the core counted them there (set by the judge's stand-in,

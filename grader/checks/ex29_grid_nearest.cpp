@@ -148,25 +148,35 @@ long long walk_calls(const Grid& g, const Vec3& v, const Vec3& w, const std::vec
 // search's (one per object) and at most twice the teacher's walk's, plus one.
 void check_work(const Scene& scene, std::string_view scene_key) {
     const Grid g = judge_grid(scene);
-    std::uint64_t calls = 0;
-    long long teacher = 0;
-    int rays = 0;
+    std::vector<std::pair<Vec3, Vec3>> rays;
     for (int i = 0; i < scene.camera.pixels_y(); ++i)
         for (int j = 0; j < scene.camera.pixels_x(); ++j) {
             const Ray ray = scene.camera.ray(i, j);
-            const std::vector<double> t = all_intersections(scene, ray.v, ray.w);
-            expect_hit(scene, g, ray.v, ray.w, t, scene_key, {});
-            calls += last_grid_intersect_calls();
-            teacher += walk_calls(g, ray.v, ray.w, t);
-            ++rays;
+            rays.push_back({ray.v, ray.w});
         }
-    const double per_ray = double(calls) / rays, plain = double(scene.objects.size());
-    const double allowed = std::min(plain / 10.0, 2.0 * double(teacher) / rays + 1.0);
+    // All rays in one call to grid_nearest, and each ray's objects in one more.
+    const std::vector<GridAnswer> answers = grid_nearest_for_rays(g, scene, rays);
+    const std::vector<std::vector<double>> all_t = all_intersections(scene, rays);
+    std::uint64_t calls = 0;
+    long long teacher = 0;
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+        const auto& [v, w] = rays[k];
+        const std::vector<double>& t = all_t[k];
+        const Obstacle expected = plain_search(scene, t);
+        const GridAnswer& a = answers[k];
+        const Obstacle got = a.place < 0 ? Obstacle{} : Obstacle{&scene.objects[std::size_t(a.place)], a.t};
+        if (!same_hit(got, expected)) expect_hit(scene, g, v, w, t, scene_key, {});  // asks once more, and says what is wrong
+        calls += a.calls;
+        teacher += walk_calls(g, v, w, t);
+    }
+    const double per_ray = double(calls) / double(rays.size()), plain = double(scene.objects.size());
+    const double allowed = std::min(plain / 10.0, 2.0 * double(teacher) / double(rays.size()) + 1.0);
     if (per_ray <= allowed) return;
     auto rounded = [](double x) { return show_number(std::round(x * 10) / 10); };
     fail_check("ex29.hint.work", tr(std::string(scene_key)) + ": " +
                                      tr("ex29.work", {{"mine", rounded(per_ray)}, {"plain", show_number(plain)},
-                                                      {"teacher", rounded(double(teacher) / rays)}, {"allowed", rounded(allowed)}}));
+                                                      {"teacher", rounded(double(teacher) / double(rays.size()))},
+                                                      {"allowed", rounded(allowed)}}));
 }
 
 }  // namespace

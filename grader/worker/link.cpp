@@ -37,6 +37,14 @@ bool is_stub_answer(wire::Function f, const std::string& value) {
     if (f == wire::Function::cell_of) return value.find_first_not_of('\0') == std::string::npos;
     if (f == wire::Function::grid_nearest) return in.i32() < 0;
     if (f == wire::Function::intersect_all) return false;  // given code
+    if (f == wire::Function::grid_nearest_rays) {  // a count, then (place, t, calls) per ray
+        const std::uint32_t rays = in.u32();
+        for (std::uint32_t k = 0; k < rays && in.remaining() >= 20; ++k) {
+            if (in.i32() >= 0) return false;
+            in.f64(), in.u64();
+        }
+        return true;
+    }
     if (f == wire::Function::fill_grid) {  // a count of cells, then each cell's count and places
         const std::uint32_t cells = in.u32();
         for (std::uint32_t k = 0; k < cells && !in.at_end(); ++k)

@@ -5,6 +5,8 @@
 #include <exception>
 #include <functional>
 #include <new>
+#include <utility>
+#include <vector>
 
 #include "core/glass.h"
 #include "core/grid.h"
@@ -23,6 +25,28 @@ SceneObject object_for(Function f, wire::Reader& in) {
     SceneObject o = in.object();
     if (int(o.shape().index()) != wire::function_shape(f)) throw wire::WireError("the object has the wrong shape");
     return o;
+}
+
+// The grid's places must name objects of the scene (the judge's grid does).
+void check_places(const Grid& grid, const Scene& scene) {
+    for (const std::vector<int>& cell : grid.cells)
+        for (int place : cell)
+            if (std::size_t(place) >= scene.objects.size()) throw wire::WireError("a cell names no object of the scene");
+    for (int place : grid.unbounded)
+        if (std::size_t(place) >= scene.objects.size()) throw wire::WireError("an unbounded object not in the scene");
+}
+
+// grid_nearest's answer: the object's place (-1 for none, or for an object
+// that is not in the scene), its t, and the intersect calls it made.
+void answer_grid_nearest(const Grid& grid, const Scene& scene, const Vec3& v, const Vec3& w, wire::Writer& out) {
+    const std::uint64_t before = IntersectCounter::calls();
+    const Obstacle hit = grid_nearest(grid, scene, v, w);
+    const std::uint64_t calls = IntersectCounter::calls() - before;
+    const std::less<const SceneObject*> less;
+    const bool in_scene = hit && !less(hit.object, scene.objects.data()) && less(hit.object, scene.objects.data() + scene.objects.size());
+    out.i32(in_scene ? std::int32_t(hit.object - scene.objects.data()) : -1);
+    out.f64(hit.t);
+    out.u64(calls);
 }
 
 // Decodes the inputs, calls the function, writes the value into `out`.
@@ -123,10 +147,14 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
         }
         case Function::intersect_all: {
             const Scene scene = in.scene();
-            const Vec3 v = in.vec(), w = in.vec();
+            const std::uint32_t rays = in.u32();
+            if (rays > in.remaining() / (6 * sizeof(double))) throw wire::WireError("more rays than the message holds");
+            std::vector<std::pair<Vec3, Vec3>> list(rays);
+            for (auto& [v, w] : list) v = in.vec(), w = in.vec();
             in.expect_end();
-            out.u32(std::uint32_t(scene.objects.size()));
-            for (const SceneObject& o : scene.objects) out.f64(o.intersect(v, w));
+            out.u32(rays), out.u32(std::uint32_t(scene.objects.size()));
+            for (const auto& [v, w] : list)
+                for (const SceneObject& o : scene.objects) out.f64(o.intersect(v, w));
             return;
         }
         case Function::grid_nearest: {
@@ -134,20 +162,21 @@ void call(Function f, wire::Reader& in, wire::Writer& out) {
             const Scene scene = in.scene();
             const Vec3 v = in.vec(), w = in.vec();
             in.expect_end();
-            for (const std::vector<int>& cell : grid.cells)
-                for (int place : cell)
-                    if (std::size_t(place) >= scene.objects.size()) throw wire::WireError("a cell names no object of the scene");
-            for (int place : grid.unbounded)
-                if (std::size_t(place) >= scene.objects.size()) throw wire::WireError("an unbounded object not in the scene");
-            const std::uint64_t before = IntersectCounter::calls();
-            const Obstacle hit = grid_nearest(grid, scene, v, w);
-            const std::uint64_t calls = IntersectCounter::calls() - before;
-            const std::less<const SceneObject*> less;
-            const bool in_scene = hit && !less(hit.object, scene.objects.data()) && less(hit.object, scene.objects.data() + scene.objects.size());
-            // An object that is not in the scene (a copy, a pointer made up) is answered as "nothing" with t.
-            out.i32(hit && in_scene ? std::int32_t(hit.object - scene.objects.data()) : -1);
-            out.f64(hit.t);
-            out.u64(calls);
+            check_places(grid, scene);
+            answer_grid_nearest(grid, scene, v, w, out);
+            return;
+        }
+        case Function::grid_nearest_rays: {
+            const Grid grid = in.grid();
+            const Scene scene = in.scene();
+            const std::uint32_t rays = in.u32();
+            if (rays > in.remaining() / (6 * sizeof(double))) throw wire::WireError("more rays than the message holds");
+            std::vector<std::pair<Vec3, Vec3>> list(rays);
+            for (auto& [v, w] : list) v = in.vec(), w = in.vec();
+            in.expect_end();
+            check_places(grid, scene);
+            out.u32(rays);
+            for (const auto& [v, w] : list) answer_grid_nearest(grid, scene, v, w, out);
             return;
         }
     }

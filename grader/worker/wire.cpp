@@ -45,6 +45,7 @@ std::string_view function_name(Function f) {
         case Function::fill_grid: return "fill_grid";
         case Function::grid_nearest: return "grid_nearest";
         case Function::intersect_all: return "SceneObject::intersect";
+        case Function::grid_nearest_rays: return "grid_nearest";
     }
     return "?";
 }
@@ -69,7 +70,8 @@ int function_exercise(Function f) {
         case Function::refraction_shader: return 24;
         case Function::cell_of: return 27;
         case Function::fill_grid: return 28;
-        case Function::grid_nearest: return 29;
+        case Function::grid_nearest:
+        case Function::grid_nearest_rays: return 29;
         default: return 0;
     }
 }

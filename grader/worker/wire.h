@@ -49,9 +49,10 @@ enum class Function : std::uint8_t {
     cell_of,
     fill_grid,
     grid_nearest,
-    intersect_all,  // SceneObject::intersect of every object of a scene for one ray (the checks' plain search in one call)
+    intersect_all,  // SceneObject::intersect of every object of a scene for some rays (the checks' plain search in one call)
+    grid_nearest_rays,  // grid_nearest for many rays of one scene, with the intersect calls of each
 };
-inline constexpr int function_count = 23;
+inline constexpr int function_count = 24;
 
 // "Sphere::intersect", ... as the student knows it; "?" for no function.
 std::string_view function_name(Function f);
