@@ -47,7 +47,7 @@ SOLUTION_SUFFIX = {"en": "-solutions.md", "de": "-loesungen.md"}
 PROGRAMS = {"render", "render-reference", "grader"}
 RENDER_OPTIONS_WITH_VALUE = {"-o", "--output", "--width", "--height", "--threads", "--spp", "--scale",
                              "--offset", "--count", "--seed"}
-RENDER_FLAGS = {"--list", "-h", "--help", "--version", "--brute-force", "--open", "--compare"}
+RENDER_FLAGS = {"--list", "-h", "--help", "--version", "--brute-force", "--open", "--compare", "--grid"}
 GRADER_OPTIONS_WITH_VALUE = {"--lang", "--json", "--junit", "--timeout", "--seed", "-o", "--output"}
 GRADER_FLAGS = {"--list", "-h", "--help", "--version", "--robustness", "-v", "--verbose", "--open"}
 # The German sheets say "du", as the grader's German messages do: the formal
