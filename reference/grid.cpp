@@ -63,6 +63,11 @@ void fill_grid(Grid& grid, const Scene& scene) {
 // cell counts only if it lies before the ray leaves the cell: an object
 // reaching into several cells may be hit further on, where a nearer object
 // of a later cell could still come first.
+//
+// The answer is the plain search's for every ray but one kind: a ray that
+// passes exactly through an edge of the cells steps into one of the two
+// cells beside the edge first and may miss a box that it only grazes at
+// that edge (sheet 13, exercise 30). No scene of the course has such a ray.
 Obstacle grid_nearest(const Grid& grid, const Scene& scene, const Vec3& v, const Vec3& w) {
     Obstacle best;
     for (int place : grid.unbounded) ask(scene, place, v, w, best);
@@ -96,7 +101,10 @@ Obstacle grid_nearest(const Grid& grid, const Scene& scene, const Vec3& v, const
         for (int place : grid.objects_in(cell)) ask(scene, place, v, w, best);
         const int a = t_next[0] <= t_next[1] ? (t_next[0] <= t_next[2] ? 0 : 2) : (t_next[1] <= t_next[2] ? 1 : 2);
         const double t_leave = std::min(t_next[a], t_out);
-        if (best.t <= t_leave) return best;  // nothing in a later cell can come before it
+        // Nothing in a later cell can come before it. (Strictly before: a hit
+        // exactly on the wall may tie with an object that begins at the wall
+        // and so lies only in the next cell; there both are asked.)
+        if (best.t < t_leave) return best;
         if (!(t_next[a] < t_out)) return best;  // the last cell of the ray
         *index[a] += step[a];
         if (*index[a] < 0 || *index[a] >= count[a]) return best;

@@ -27,8 +27,7 @@ Scene empty_scene() { return Scene(Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * pi)); }
 
 // The grid of the scene, filled here: every object in the block of cells
 // from its lower to its upper corner (the teacher's exercise 28).
-Grid judge_grid(const Scene& scene) {
-    Grid g = empty_grid(scene);
+void judge_fill(Grid& g, const Scene& scene) {
     auto index = [&](const Vec3& p) {
         int c[3];
         const int n[3] = {g.nx, g.ny, g.nz};
@@ -46,6 +45,11 @@ Grid judge_grid(const Scene& scene) {
             for (int j = low.j; j <= high.j; ++j)
                 for (int i = low.i; i <= high.i; ++i) g.objects_in({i, j, k}).push_back(int(place));
     }
+}
+
+Grid judge_grid(const Scene& scene) {
+    Grid g = empty_grid(scene);
+    judge_fill(g, scene);
     return g;
 }
 
@@ -136,7 +140,7 @@ long long walk_calls(const Grid& g, const Vec3& v, const Vec3& w, const std::vec
         int a = 0;
         if (t_next[1] < t_next[a]) a = 1;
         if (t_next[2] < t_next[a]) a = 2;
-        if (best <= std::min(t_next[a], t_out) || t_next[a] >= t_out) return calls;
+        if (best < std::min(t_next[a], t_out) || t_next[a] >= t_out) return calls;
         cell[a] += step[a];
         if (cell[a] < 0 || cell[a] >= n[a]) return calls;
         t_next[a] += t_delta[a];
@@ -218,6 +222,19 @@ TEST_SUITE("ex29") {
         expect_hit(scene, g, {0.5, 0.5, 1.6}, normalize(Vec3{1, 0, -0.04}), "ex29.row_scene");  // from inside the long box
     }
 
+    TEST_CASE("ex29.nearer_in_a_later_cell") {
+        // A long flat box (object 0) reaches into the ray's first cell, but
+        // the ray meets it only far on; a tall box (object 1) in a cell
+        // between is met first. Returning the long box's hit from the first
+        // cell is the classic mistake.
+        Scene scene = empty_scene();
+        scene.add(Box({0, 0, 2.1}, {15, 1, 2.3}));
+        scene.add(Box({6, 0, 0}, {7, 1, 4}));
+        const Grid g = judge_grid(scene);
+        expect_hit(scene, g, {0.2, 0.5, 3.0}, normalize(Vec3{1, 0, -0.1}), "ex29.trap_scene");
+        expect_hit(scene, g, {14.8, 0.5, 3.0}, normalize(Vec3{-1, 0, -0.1}), "ex29.trap_scene");
+    }
+
     TEST_CASE("ex29.planes") {
         // A floor without bounds: in no cell, asked for every ray; nearer than the grid or beyond it.
         Scene scene = row_scene();
@@ -240,6 +257,21 @@ TEST_SUITE("ex29") {
         const Grid g = judge_grid(scene);
         expect_hit(scene, g, {0.5, 0.5, 4}, {0, 0, -1}, "ex29.tie_scene");
         expect_hit(scene, g, {-3, 0.3, 0.7}, {1, 0, 0}, "ex29.tie_scene");
+
+        // A tie on a cell wall: both tops are met at t = 1, at x = 1 on the
+        // wall between two cells. Object 0 begins at that wall and so lies
+        // only in the next cell; object 1 reaches into both and is met first.
+        // The walk must not stop before it has asked the next cell too.
+        Scene wall = empty_scene();
+        wall.add(Box({1, 0, 0}, {2, 1, 1}));
+        wall.add(Box({-0.5, 0, 0}, {1.5, 1, 1}));
+        Grid cells;
+        cells.box = Bounds{{-1, 0, 0}, {3, 1, 2}};
+        cells.nx = 4, cells.ny = 1, cells.nz = 2;
+        cells.cell_size = {1, 1, 1};
+        cells.cells.assign(8, {});
+        judge_fill(cells, wall);
+        expect_hit(wall, cells, {0, 0.5, 2}, {1, 0, -1}, "ex29.wall_tie_scene");
     }
 
     TEST_CASE("ex29.random_rays") {

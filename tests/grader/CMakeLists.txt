@@ -261,6 +261,8 @@ grader_fixture(mutant ex29_stopped_early grid.cpp EXERCISE 29 HINT ex29.hint.sto
 grader_fixture(mutant ex29_no_unbounded grid.cpp EXERCISE 29 HINT ex29.hint.unbounded)
 grader_fixture(mutant ex29_tie_last grid.cpp EXERCISE 29 HINT ex29.hint.tie)
 grader_fixture(mutant ex29_walks_everything grid.cpp EXERCISE 29 HINT ex29.hint.work)
+grader_fixture(mutant ex29_no_tie_rule grid.cpp EXERCISE 29 HINT ex29.hint.tie)
+grader_fixture(mutant ex29_stop_on_wall grid.cpp EXERCISE 29 HINT ex29.hint.tie)
 grader_fixture(alternative ex27_fraction_of_box grid.cpp)
 grader_fixture(alternative ex28_overlap_test grid.cpp)
 grader_fixture(alternative ex29_mailbox grid.cpp)

@@ -55,7 +55,7 @@ Obstacle grid_nearest(const Grid& grid, const Scene& scene, const Vec3& v, const
         for (int place : grid.objects_in(c)) ask(place);
         const double tx = next_wall(grid, v, w, c, 0), ty = next_wall(grid, v, w, c, 1), tz = next_wall(grid, v, w, c, 2);
         const double t_leave = std::min({tx, ty, tz});
-        if (best.t <= std::min(t_leave, t_out) || t_leave >= t_out) return best;
+        if (best.t < std::min(t_leave, t_out) || t_leave >= t_out) return best;
         if (tx == t_leave) c.i += w.x > 0.0 ? 1 : -1;
         else if (ty == t_leave) c.j += w.y > 0.0 ? 1 : -1;
         else c.k += w.z > 0.0 ? 1 : -1;

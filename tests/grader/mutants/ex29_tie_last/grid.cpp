@@ -43,7 +43,7 @@ Obstacle grid_nearest(const Grid& grid, const Scene& scene, const Vec3& v, const
         int a = 0;
         if (t_next[1] < t_next[a]) a = 1;
         if (t_next[2] < t_next[a]) a = 2;
-        if (best.t <= std::min(t_next[a], t_out) || t_next[a] >= t_out) return best;
+        if (best.t < std::min(t_next[a], t_out) || t_next[a] >= t_out) return best;
         cell[a] += step[a];
         if (cell[a] < 0 || cell[a] >= n[a]) return best;
         t_next[a] += t_delta[a];
