@@ -61,7 +61,7 @@ function(grader_run name label program exit_code mode)
   file(MAKE_DIRECTORY ${work}/${folder})
   rt_judge(judge first ${program})
   list(PREPEND T_ARGS ${first})
-  # The fixtures are graded with every exercise counting (sheets 10 and 11
+  # The fixtures are graded with every exercise counting (sheets 10 to 13
   # too), as a teacher who assigns them grades: then a failure sets the exit status.
   if(label MATCHES "^(mutants|alternatives|faults)$")
     list(APPEND T_ARGS --points ${PROJECT_SOURCE_DIR}/grader/points-chapter4.json)
@@ -363,11 +363,11 @@ if(validate AND UNIX)
     PROPERTIES LABELS "grader;class" TIMEOUT 1200)
 endif()
 
-# The optional files of sheets 10 and 11 in grader-class and the Gradescope package (seconds).
+# The optional files of sheets 10 to 13 in grader-class and the Gradescope package (seconds).
 if(validate)
-  add_test(NAME "grader class: submissions without the files of sheets 10 and 11 keep their stubs"
+  add_test(NAME "grader class: submissions without the files of sheets 10 to 13 keep their stubs"
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_optional_files.py ${PROJECT_SOURCE_DIR})
-  set_tests_properties("grader class: submissions without the files of sheets 10 and 11 keep their stubs"
+  set_tests_properties("grader class: submissions without the files of sheets 10 to 13 keep their stubs"
     PROPERTIES LABELS "grader;class")
 endif()
 
