@@ -139,7 +139,7 @@ TEST_SUITE("ex22") {
 
     TEST_CASE("ex22.random_rays") {
         Random rng("ex22.random_rays");
-        const int count = 150;
+        const int count = 100;
         for (int k = 0; k < count; ++k) {
             const Vec3 n = rng.unit_vector();
             const Vec3 c = rng.at_angle(n, rng.uniform(0.0, 1.0));

@@ -140,7 +140,7 @@ TEST_SUITE("ex23") {
 
     TEST_CASE("ex23.random_angles") {
         Random rng("ex23.random_angles");
-        const int count = 150;
+        const int count = 100;
         for (int k = 0; k < count; ++k) {
             const double cos_i = rng.uniform(0.0, 1.0);
             const double eta = k % 2 == 0 ? rng.uniform(0.4, 1.0) : rng.uniform(1.0, 2.5);

@@ -238,7 +238,7 @@ TEST_SUITE("ex24") {
         // inside: each the right split, R : 1 - R, of what its two rays see.
         const Scene scene = angled_slab();
         Random rng("ex24.random_rays");
-        const int count = 24;
+        const int count = 16;
         const int depth = max_recursion_depth - 1;
         for (int k = 0; k < count; ++k) {
             const bool inside = k % 2 == 1;

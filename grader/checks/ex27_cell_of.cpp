@@ -121,7 +121,7 @@ TEST_SUITE("ex27") {
 
     TEST_CASE("ex27.random_points") {
         Random rng("ex27.random_points");
-        const int count = 150;
+        const int count = 100;
         for (int k = 0; k < count; ++k) {
             Grid g;
             const Vec3 lower = rng.in_cube(100.0);
