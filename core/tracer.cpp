@@ -88,19 +88,12 @@ double leaving_distance(const SceneObject& glass, const Vec3& v, const Vec3& w) 
     const std::optional<Bounds> box = bounds_of(glass);
     if (!box || !is_finite(v) || !is_finite(w)) return inf;
     // Beyond the object's bounds: where the ray leaves the bounding box (the
-    // slab test), plus the box's diagonal, so that F is well outside it. (No
-    // fixed length is added: the exit t = T - s keeps its digits only if T is
-    // of the object's size, at every scale of the scene.)
-    double t_far = inf;
-    for (int i = 0; i < 3; ++i) {
-        if (w[i] == 0.0) {
-            if (!(box->lower[i] <= v[i] && v[i] <= box->upper[i])) return inf;  // beside the box: not inside
-            continue;
-        }
-        const double t_out = ((w[i] > 0.0 ? box->upper[i] : box->lower[i]) - v[i]) / w[i];
-        t_far = std::min(t_far, t_out);
-    }
-    if (!(t_far >= 0.0) || !std::isfinite(t_far)) return inf;  // v is not inside the box
+    // slab test, core/grid.h), plus the box's diagonal, so that F is well
+    // outside it. (No fixed length is added: the exit t = T - s keeps its
+    // digits only if T is of the object's size, at every scale of the scene.)
+    double t_in, t_far;
+    if (!ray_through_box(*box, v, w, t_in, t_far)) return inf;          // beside the box: not inside
+    if (!(t_in <= 0.0 && t_far >= 0.0) || !std::isfinite(t_far)) return inf;  // v is not inside the box
     const double T = t_far + norm(box->size()) / norm(w);
     const Vec3 far = v + T * w;
     // The turned-round ray enters the object at F - s*w = v + (T - s)*w: the
