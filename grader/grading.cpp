@@ -351,9 +351,7 @@ std::set<int> root_causes(int d, const std::map<int, ExerciseResult>& units) {
     const ExerciseResult& r = units.at(d);
     std::set<int> causes;
     for (const CheckResult& c : r.checks) {
-        // A check not run (the checks before it took too long, for a cause
-        // they were blocked by) says nothing of its own.
-        if (c.outcome == Outcome::passed || c.outcome == Outcome::not_run) continue;
+        if (c.outcome == Outcome::passed) continue;
         if (c.outcome != Outcome::blocked) return {d};
         causes.insert(c.blocked_by.begin(), c.blocked_by.end());
     }
