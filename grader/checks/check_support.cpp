@@ -196,4 +196,30 @@ std::vector<GridAnswer> grid_nearest_for_rays(const Grid& grid, const Scene& sce
     return answers;
 }
 
+Cell judge_cell_of(const Grid& grid, const Vec3& p) {
+    const int n[3] = {grid.nx, grid.ny, grid.nz};
+    int c[3];
+    for (int a = 0; a < 3; ++a) {
+        const double cells = std::floor((p[a] - grid.box.lower[a]) / grid.cell_size[a]);
+        c[a] = !(cells >= 0.0) ? 0 : (!(cells < double(n[a])) ? n[a] - 1 : int(cells));
+    }
+    return {c[0], c[1], c[2]};
+}
+
+Vec3 judge_refracted(const Vec3& c, const Vec3& n, double eta) {
+    const double cos_i = dot(n, c);
+    const double sin2_t = eta * eta * (1.0 - cos_i * cos_i);
+    if (sin2_t > 1.0) return {0.0, 0.0, 0.0};
+    return -eta * c + (eta * cos_i - std::sqrt(1.0 - sin2_t)) * n;
+}
+
+double judge_reflectance(double cos_i, double eta) {
+    const double sin2_t = eta * eta * (1.0 - cos_i * cos_i);
+    if (!(sin2_t < 1.0)) return 1.0;
+    const double cos_t = std::sqrt(1.0 - sin2_t);
+    const double r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
+    const double r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
+    return 0.5 * (r_s * r_s + r_p * r_p);
+}
+
 }  // namespace rt::grader

@@ -73,7 +73,19 @@ bool same_t(double got, double expected, double scale);
 bool float_precision(double got, double expected, double tolerance = 1e-9);
 bool float_precision(const Vec3& got, const Vec3& expected, double tolerance = 1e-9);
 
+// ---- glass (sheet 12), computed here -------------------------------------------------
+// Snell's law in vector form: -eta c + (eta cos_i - cos_t) n, or the zero
+// vector under total internal reflection (the expected answer of exercise 22).
+Vec3 judge_refracted(const Vec3& c, const Vec3& n, double eta);
+// Fresnel's reflectance for unpolarised light, 1 under total internal
+// reflection (the expected answer of exercise 23).
+double judge_reflectance(double cos_i, double eta);
+
 // ---- the work of a search (sheet 13) -----------------------------------------------
+// The cell that holds p, computed here (the sheet's formula: floor of
+// (p - box.lower) / cell_size per axis, kept in 0 .. n - 1, NaN in cell 0).
+Cell judge_cell_of(const Grid& grid, const Vec3& p);
+
 // SceneObject::intersect(v, w) of every object of the scene, in list order,
 // asked of the worker in one call (the same answers as one call per object;
 // grader/worker/proxy.cpp).

@@ -15,15 +15,6 @@ namespace {
 const Vec3 zero{0, 0, 0};
 const Vec3 up{0, 0, 1};
 
-// The refracted direction, computed here; `cos_of` the cosine of the angle
-// out is what a formula computes from (the right one: sin² = 1 - cos_i²).
-Vec3 snell(const Vec3& c, const Vec3& n, double eta) {
-    const double cos_i = dot(n, c);
-    const double sin2_t = eta * eta * (1.0 - cos_i * cos_i);
-    if (sin2_t > 1.0) return zero;
-    return -eta * c + (eta * cos_i - std::sqrt(1.0 - sin2_t)) * n;
-}
-
 bool total_reflection(const Vec3& c, const Vec3& n, double eta) {
     const double cos_i = dot(n, c);
     return eta * eta * (1.0 - cos_i * cos_i) > 1.0;
@@ -49,7 +40,7 @@ std::string_view diagnose(const Vec3& c, const Vec3& n, double eta, const Vec3& 
     if (expected == zero) return got == zero ? "ex22.hint.wrong" : "ex22.hint.missed_total_reflection";
     if (got == zero) return total_reflection(c, n, 1.0 / eta) ? "ex22.hint.eta_inverted" : "ex22.hint.zero";
     if (close(got, -expected, 1e-9)) return "ex22.hint.backwards";
-    if (close(got, snell(c, n, 1.0 / eta), 1e-9)) return "ex22.hint.eta_inverted";
+    if (close(got, judge_refracted(c, n, 1.0 / eta), 1e-9)) return "ex22.hint.eta_inverted";
     if (close(got, -c, 1e-9)) return "ex22.hint.not_bent";
     if (close(got, 2.0 * dot(n, c) * n - c, 1e-9)) return "ex22.hint.reflected";
     if (close(got, with_cos_for_sin(c, n, eta), 1e-9)) return "ex22.hint.cos_for_sin";
@@ -59,7 +50,7 @@ std::string_view diagnose(const Vec3& c, const Vec3& n, double eta, const Vec3& 
 }
 
 void expect_direction(const Vec3& c, const Vec3& n, double eta, const std::string& which = {}) {
-    const Vec3 expected = snell(c, n, eta);
+    const Vec3 expected = judge_refracted(c, n, eta);
     const Vec3 got = refracted_direction(c, n, eta);
     if (expected == zero ? got == zero : close(got, expected, 1e-12)) return;
     const std::string prefix = which.empty() ? std::string() : which + ": ";
@@ -130,7 +121,7 @@ TEST_SUITE("ex22") {
             if (std::fabs(norm(got) - 1.0) <= 1e-12 && std::fabs(sin_out - eta * sin_in) <= 1e-12 &&
                 std::fabs(dot(cross(n, c), got)) <= 1e-12 && dot(got, n) < 0.0)
                 continue;
-            fail_check(diagnose(c, n, eta, got, snell(c, n, eta)),
+            fail_check(diagnose(c, n, eta, got, judge_refracted(c, n, eta)),
                        random_case(k, count) + ": " +
                            tr("ex22.given", {{"c", show_vector(c)}, {"n", show_vector(n)}, {"eta", show_number(eta)}}) +
                            ": " + expected_got(tr("ex22.snell"), show_vector(got)));

@@ -37,11 +37,6 @@ Amplitudes amplitudes(double cos_i, double eta) {
     return a;
 }
 
-double fresnel(double cos_i, double eta) {
-    const Amplitudes a = amplitudes(cos_i, eta);
-    return a.total ? 1.0 : 0.5 * (a.r_s * a.r_s + a.r_p * a.r_p);
-}
-
 // Schlick: R0 + (1 - R0)(1 - cos)^5 with R0 = ((1 - eta)/(1 + eta))², the
 // cosine taken on the side of the thinner medium (cos_t when eta > 1), or
 // on the side of the light whatever eta (a mistake of its own).
@@ -73,7 +68,7 @@ std::string_view diagnose(double cos_i, double eta, double got, double expected)
              {"ex23.hint.not_squared", 0.5 * (std::fabs(a.r_s) + std::fabs(a.r_p))},
              {"ex23.hint.not_squared", 0.5 * (a.r_s + a.r_p)},
              {"ex23.hint.no_half", a.r_s * a.r_s + a.r_p * a.r_p},
-             {"ex23.hint.eta_inverted", inverted.total ? 1.0 : fresnel(cos_i, 1.0 / eta)},
+             {"ex23.hint.eta_inverted", inverted.total ? 1.0 : judge_reflectance(cos_i, 1.0 / eta)},
          })
         if (close(got, k.value, 1e-9)) return k.hint;
     if (got < 0.0 || got > 1.0) return "ex23.hint.out_of_range";
@@ -81,7 +76,7 @@ std::string_view diagnose(double cos_i, double eta, double got, double expected)
 }
 
 void expect_reflectance(double cos_i, double eta, const std::string& which = {}) {
-    const double expected = fresnel(cos_i, eta);
+    const double expected = judge_reflectance(cos_i, eta);
     const double got = reflectance(cos_i, eta);
     if (close(got, expected, 1e-12)) return;
     const std::string prefix = which.empty() ? std::string() : which + ": ";

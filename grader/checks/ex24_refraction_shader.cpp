@@ -36,21 +36,7 @@ Object plain(const Vec3& colour) { return {.color = colour, .ambient = 1.0}; }
 
 Scene empty_scene() { return Scene(Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * pi)); }
 
-// ---- the judge's own optics (the same formulas as the sheet) ------------------------
-double fresnel(double cos_i, double eta) {
-    const double sin2_t = eta * eta * (1.0 - cos_i * cos_i);
-    if (!(sin2_t < 1.0)) return 1.0;
-    const double cos_t = std::sqrt(1.0 - sin2_t);
-    const double r_s = (eta * cos_i - cos_t) / (eta * cos_i + cos_t);
-    const double r_p = (cos_i - eta * cos_t) / (cos_i + eta * cos_t);
-    return 0.5 * (r_s * r_s + r_p * r_p);
-}
-Vec3 refracted(const Vec3& c, const Vec3& n, double eta) {
-    const double cos_i = dot(n, c);
-    const double sin2_t = eta * eta * (1.0 - cos_i * cos_i);
-    if (sin2_t > 1.0) return black;
-    return -eta * c + (eta * cos_i - std::sqrt(1.0 - sin2_t)) * n;
-}
+// ---- the judge's own optics (check_support.h: judge_refracted, judge_reflectance) ----
 Vec3 mirrored(const Vec3& c, const Vec3& n) { return 2.0 * dot(n, c) * n - c; }
 
 // ---- the slab seen at an angle -------------------------------------------------------
@@ -108,7 +94,7 @@ Vec3 straight_down(int depth, int step, bool reflected_inside, double R) {
     };
     return R * green + T * face(depth - (step - 1), true);
 }
-const double R_straight = fresnel(1.0, 1.0 / index);  // 0.04, either way
+const double R_straight = judge_reflectance(1.0, 1.0 / index);  // 0.04, either way
 
 std::string given(const Vec3& c, const Vec3& n, const Vec3& p, int depth, const std::string& scene) {
     return tr("ex24.given", {{"c", show_vector(c)}, {"n", show_vector(n)}, {"p", show_vector(p)},
@@ -140,9 +126,9 @@ Split split_at_top(const Scene& scene, const Vec3& c, double eta, bool flip, int
     const Vec3 normal = flip ? down : up;
     const SceneObject& slab = scene.objects[0];
     Split s;
-    s.R = fresnel(dot(normal, c), eta);
+    s.R = judge_reflectance(dot(normal, c), eta);
     s.reflected = trace_from(slab, origin, mirrored(c, normal), scene, depth);
-    s.refracted = s.R < 1.0 ? trace_from(slab, origin, refracted(c, normal, eta), scene, depth) : black;
+    s.refracted = s.R < 1.0 ? trace_from(slab, origin, judge_refracted(c, normal, eta), scene, depth) : black;
     return s;
 }
 Vec3 mix(const Split& s) { return s.R * s.reflected + (1.0 - s.R) * s.refracted; }
@@ -182,13 +168,13 @@ TEST_SUITE("ex24") {
 
     TEST_CASE("ex24.entering") {
         // R of sin 0.6 into glass (0.0439) shows the ceiling, the rest the red box.
-        const double R = fresnel(0.8, 1.0 / index);
+        const double R = judge_reflectance(0.8, 1.0 / index);
         check_angled(c_entering, false, R * green + (1.0 - R) * red, "ex24.angled_scene");
     }
 
     TEST_CASE("ex24.leaving") {
         // From inside at sin 0.4: R (the same 0.0439) back onto the red box, the rest out to the ceiling.
-        const double R = fresnel(std::sqrt(0.84), index);
+        const double R = judge_reflectance(std::sqrt(0.84), index);
         check_angled(c_leaving, true, R * red + (1.0 - R) * green, "ex24.angled_scene");
     }
 

@@ -22,18 +22,6 @@ Grid small_grid() {
     return g;
 }
 
-int expected_index(double x, double lower, double size, int n) {
-    const double cells = std::floor((x - lower) / size);
-    if (!(cells >= 0.0)) return 0;
-    if (!(cells < double(n))) return n - 1;
-    return int(cells);
-}
-
-Cell expected_cell(const Grid& g, const Vec3& p) {
-    return {expected_index(p.x, g.box.lower.x, g.cell_size.x, g.nx), expected_index(p.y, g.box.lower.y, g.cell_size.y, g.ny),
-            expected_index(p.z, g.box.lower.z, g.cell_size.z, g.nz)};
-}
-
 bool same(const Cell& a, const Cell& b) { return a.i == b.i && a.j == b.j && a.k == b.k; }
 std::string show_cell(const Cell& c) {
     return "(" + std::to_string(c.i) + ", " + std::to_string(c.j) + ", " + std::to_string(c.k) + ")";
@@ -68,13 +56,13 @@ std::string_view diagnose(const Grid& g, const Vec3& p, const Cell& got) {
         if (fits) return m.hint;
     }
     // The axes mixed up: x's index from y's numbers, or the cells counted along another axis.
-    const Cell right = expected_cell(g, p);
+    const Cell right = judge_cell_of(g, p);
     if (got.i == right.j && got.j == right.i && got.k == right.k) return "ex27.hint.axes";
     return "ex27.hint.wrong";
 }
 
 void expect_cell(const Grid& g, const Vec3& p, const std::string& which = {}) {
-    const Cell expected = expected_cell(g, p);
+    const Cell expected = judge_cell_of(g, p);
     const Cell got = cell_of(g, p);
     if (same(got, expected)) return;
     const std::string prefix = which.empty() ? std::string() : which + ": ";

@@ -54,13 +54,7 @@ std::string show_cell(int i, int j, int k) {
 // The cells (as indices) a mistaken filling gives an object with box b.
 enum class Way { block, corners, exclusive_upper, centre };
 std::set<std::size_t> cells_by(Way way, const Grid& g, const Bounds& b) {
-    auto index = [&](const Vec3& p) {
-        int c[3];
-        const int n[3] = {g.nx, g.ny, g.nz};
-        for (int a = 0; a < 3; ++a)
-            c[a] = std::clamp(int(std::floor((p[a] - g.box.lower[a]) / g.cell_size[a])), 0, n[a] - 1);
-        return Cell{c[0], c[1], c[2]};
-    };
+    auto index = [&](const Vec3& p) { return judge_cell_of(g, p); };
     std::set<std::size_t> cells;
     const Cell low = index(b.lower), high = index(b.upper);
     switch (way) {

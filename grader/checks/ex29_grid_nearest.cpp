@@ -28,19 +28,10 @@ Scene empty_scene() { return Scene(Camera({-1, 0, 1}, {0, 0, 1}, 0.25 * pi)); }
 // The grid of the scene, filled here: every object in the block of cells
 // from its lower to its upper corner (the teacher's exercise 28).
 void judge_fill(Grid& g, const Scene& scene) {
-    auto index = [&](const Vec3& p) {
-        int c[3];
-        const int n[3] = {g.nx, g.ny, g.nz};
-        for (int a = 0; a < 3; ++a) {
-            const double cells = std::floor((p[a] - g.box.lower[a]) / g.cell_size[a]);
-            c[a] = cells >= 0.0 ? (cells < n[a] ? int(cells) : n[a] - 1) : 0;
-        }
-        return Cell{c[0], c[1], c[2]};
-    };
     for (std::size_t place = 0; place < scene.objects.size(); ++place) {
         const std::optional<Bounds> b = bounds_of(scene.objects[place]);
         if (!b) continue;
-        const Cell low = index(b->lower), high = index(b->upper);
+        const Cell low = judge_cell_of(g, b->lower), high = judge_cell_of(g, b->upper);
         for (int k = low.k; k <= high.k; ++k)
             for (int j = low.j; j <= high.j; ++j)
                 for (int i = low.i; i <= high.i; ++i) g.objects_in({i, j, k}).push_back(int(place));
@@ -124,13 +115,11 @@ long long walk_calls(const Grid& g, const Vec3& v, const Vec3& w, const std::vec
     for (int place : g.unbounded) best = std::min(best, t[std::size_t(place)]);
     double t_in, t_out;
     if (!ray_through_box(g.box, v, w, t_in, t_out) || !(t_out > 0.0) || std::max(t_in, 0.0) > best) return calls;
-    const Vec3 p = v + std::max(t_in, 0.0) * w;
-    int cell[3], step[3];
+    const Cell start = judge_cell_of(g, v + std::max(t_in, 0.0) * w);
+    int cell[3] = {start.i, start.j, start.k}, step[3];
     const int n[3] = {g.nx, g.ny, g.nz};
     double t_next[3], t_delta[3];
     for (int a = 0; a < 3; ++a) {
-        const double cells = std::floor((p[a] - g.box.lower[a]) / g.cell_size[a]);
-        cell[a] = cells >= 0.0 ? (cells < n[a] ? int(cells) : n[a] - 1) : 0;
         step[a] = w[a] > 0.0 ? 1 : (w[a] < 0.0 ? -1 : 0);
         t_next[a] = step[a] == 0 ? inf : (g.box.lower[a] + (cell[a] + (step[a] > 0)) * g.cell_size[a] - v[a]) / w[a];
         t_delta[a] = step[a] == 0 ? inf : g.cell_size[a] / std::fabs(w[a]);
